@@ -60,8 +60,24 @@ const Built& coarse() {
   return *built;
 }
 
-const Measure& measure(const std::string& name) {
-  for (const Measure& m : coarse().report.measures)
+// One build at the default 9 mm mesh, shared by the tests that need its resolution.
+struct Fine {
+  GenerateOptions options;  // 9 mm
+  GenerateReport report;
+  BodyModel model{9.0};
+};
+
+const Fine& fine() {
+  static const Fine* built = [] {
+    auto* f = new Fine;
+    f->model = generate_m50(f->options, &f->report);
+    return f;
+  }();
+  return *built;
+}
+
+const Measure& measure(const std::string& name, const GenerateReport& report = coarse().report) {
+  for (const Measure& m : report.measures)
     if (m.name == name) return m;
   throw std::runtime_error("no measure " + name);
 }
@@ -84,14 +100,83 @@ TEST(M50Model, RegionMassesWithinOneStandardDeviation) {
   EXPECT_GE(within, 8);
 }
 
+// Every dimension within 1 % of the sheet (issue 7) at the default 9 mm mesh: the 25 mm test
+// mesh moves the flesh surfaces by up to 10 mm (buttock-knee length +1.8 % there). Targets
+// are the ANSUR II matched-subset means (anthropometry-m50.md section 3), retyped here.
 TEST(M50Model, StatureAndSeatedDimensions) {
+  const GenerateReport& r = fine().report;
+  const std::pair<const char*, double> sheet[] = {
+      {"stature", 1753.0},          {"sitting_height", 915.2},      {"eye_height_sitting", 801.3},
+      {"knee_height_sitting", 550.9}, {"popliteal_height", 431.7},   {"buttock_knee_length", 610.6},
+      {"hip_breadth_sitting", 363.7}};
+  for (const auto& [name, target] : sheet) EXPECT_NEAR(measure(name, r).value, target, 0.01 * target) << name;
+  // The ankle height (sole to ankle centre, lateral malleolus height 71.9 +- 5.3 mm) is no
+  // target of its own but a link of the stature chain above: within half its SD. (The
+  // 9 mm foot's toe tip lies 4.7 mm deeper than its heel and sets it at 72.7 mm, +1.05 %.)
+  EXPECT_NEAR(measure("ankle_height", r).value, 71.9, 0.5 * 5.3);
+  // The coarse mesh keeps stature and sitting height (its other dimensions move with the
+  // flesh's element size).
   EXPECT_NEAR(measure("stature").value, 1753.0, 17.53);
-  EXPECT_NEAR(measure("sitting_height").value, measure("sitting_height").target, 0.01 * measure("sitting_height").target);
-  // The other seated dimensions: within 3 % (docs/body_model.md lists the measured values).
-  for (const char* name : {"eye_height_sitting", "knee_height_sitting", "popliteal_height", "buttock_knee_length",
-                           "hip_breadth_sitting"}) {
-    const Measure& m = measure(name);
-    EXPECT_NEAR(m.value, m.target, 0.03 * m.target) << name;
+  EXPECT_NEAR(measure("sitting_height").value, 915.2, 9.152);
+}
+
+// Riener and Edrich (1999) passive moments (N m = kN mm; deg: ankle plantarflexion, knee
+// and hip flexion positive), retyped from joints.md section 2 independently of joints.cpp.
+double published_knee(double a, double k, double h) {
+  return std::exp(1.800 - 0.0460 * a - 0.0352 * k + 0.0217 * h) - std::exp(-3.971 - 0.0004 * a + 0.0495 * k - 0.0128 * h) -
+         4.820 + std::exp(2.220 - 0.150 * k);
+}
+double published_ankle(double a, double k) {
+  return std::exp(2.1016 - 0.0843 * a - 0.0176 * k) - std::exp(-7.9763 + 0.1949 * a + 0.0008 * k) - 1.792;
+}
+
+// A curve's value at x by linear interpolation, as the solver reads *DEFINE_CURVE.
+double curve_at(const std::vector<std::pair<double, double>>& c, double x) {
+  for (std::size_t i = 1; i < c.size(); ++i)
+    if (x <= c[i].first) return c[i - 1].second + (c[i].second - c[i - 1].second) * (x - c[i - 1].first) / (c[i].first - c[i - 1].first);
+  return c.back().second;
+}
+
+// The knee and ankle stiffness curves (*CONSTRAINED_JOINT_STIFFNESS_GENERALIZED: angle from
+// the initial configuration, resisting moment) give no moment in the seated posture, the
+// model's reference configuration, so that the legs stay at rest; away from it they follow
+// the published law's change with the anatomical angle: M(d) = -(M_RE(phi0 + d) - M_RE(phi0)).
+TEST(M50Model, KneeAndAnklePassiveMomentsAreZeroInTheSeatedPosture) {
+  // The retyped law reproduces the published tables (joints-riener-edrich-curves.csv).
+  EXPECT_NEAR(published_knee(0.0, 30.0, 90.0), 10.091, 1e-3);
+  EXPECT_NEAR(published_knee(0.0, 90.0, 0.0), -6.188, 1e-3);
+  EXPECT_NEAR(published_ankle(-20.0, 90.0), 7.266, 1e-3);
+  EXPECT_NEAR(published_ankle(10.0, 0.0), 1.726, 1e-3);
+  const Built& b = coarse();
+  auto landmark_at = [&](const std::string& name) {
+    const auto& a = b.manifest.at("landmarks").at(name).at("xyz");
+    return Vec3(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
+  };
+  auto angle = [](const Vec3& u, const Vec3& v) { return std::acos(u.normalized().dot(v.normalized())) * 180.0 / kPi; };
+  auto joint = [&](const std::string& name) -> const Joint& {
+    for (const Joint& j : b.model.joints)
+      if (j.name == name) return j;
+    throw std::runtime_error("no joint " + name);
+  };
+  const Vec3 torso = landmark_at("C7_T1") - landmark_at("h_point");
+  for (const std::string side : {"right", "left"}) {
+    const Vec3 hip = landmark_at("hip_" + side), knee = landmark_at("knee_" + side), ankle = landmark_at("ankle_" + side);
+    const double knee0 = angle(knee - hip, ankle - knee), hip0 = 180.0 - angle(torso, knee - hip);
+    EXPECT_NEAR(knee0, 55.8, 0.5) << "the VIVA+ seated knee flexion (joints.md)";
+    const auto& kc = joint("knee_" + side).stiffness.moment[0];
+    EXPECT_NEAR(curve_at(kc, 0.0), 0.0, 1e-12) << side;
+    for (double phi : {30.0, 90.0}) {
+      const double expected = -(published_knee(0.0, phi, hip0) - published_knee(0.0, knee0, hip0));
+      EXPECT_NEAR(curve_at(kc, deg(phi - knee0)), expected, 1e-6) << side << " knee " << phi;
+    }
+    EXPECT_GT(curve_at(kc, deg(90.0 - knee0)), 0.0) << "more flexion is resisted";
+    // The foot is built at a neutral ankle (0 deg).
+    const auto& ac = joint("ankle_" + side).stiffness.moment[0];
+    EXPECT_NEAR(curve_at(ac, 0.0), 0.0, 1e-12) << side;
+    for (double phi : {-10.0, 20.0}) {
+      const double expected = -(published_ankle(phi, knee0) - published_ankle(0.0, knee0));
+      EXPECT_NEAR(curve_at(ac, deg(phi)), expected, 1e-6) << side << " ankle " << phi;
+    }
   }
 }
 
@@ -125,13 +210,10 @@ TEST(M50Model, QualityAndTimeStep) {
 // Initial penetrations at the default 9 mm mesh (the target is about that model; the 25 mm
 // test mesh leaves the pelvis layers and the clavicle skin too little room). Target: 0.1 mm
 // in every contact, as inspect's geometry and as the solver sees it (docs/inspect.md).
-// Met everywhere but two solver views, bounded here at what the generator reaches now:
-// caps_to_flesh (2.4 mm) and body_flesh (2.2 mm), where the meshes of neighbouring
-// segments overlap at the wrists, knees and neck; issue 7 stays open for them.
 TEST(M50Model, InitialPenetrationsAtTheDefaultMesh) {
-  GenerateOptions options;  // 9 mm
-  GenerateReport report;
-  const BodyModel model = generate_m50(options, &report);
+  const GenerateOptions& options = fine().options;
+  const GenerateReport& report = fine().report;
+  const BodyModel& model = fine().model;
   const ModelFiles files = model_files(model, options, report);
   const auto dir = std::filesystem::temp_directory_path() / ("hbm_body_test_9_" + std::to_string(::getpid()));
   write_m50(model, options, report, dir);
@@ -146,10 +228,29 @@ TEST(M50Model, InitialPenetrationsAtTheDefaultMesh) {
     EXPECT_LE(c.penetration_max, 0.1) << c.name << " (geometry)";
     EXPECT_TRUE(c.solver_checked) << c.name;
     solver_checked += c.solver_checked;
-    const bool open = c.name == "caps_to_flesh" || c.name == "body_flesh";
-    EXPECT_LE(c.solver_penetration_max, open ? 2.5 : 0.1) << c.name << " (solver)";
+    EXPECT_LE(c.solver_penetration_max, 0.1) << c.name << " (solver)";
   }
   EXPECT_EQ(solver_checked, 9) << "every penalty contact";
+}
+
+// The smallest time step at the default 9 mm mesh (issue 7: at least 2.8 us with no mass
+// scaling), as LS-DYNA estimates it (l/c) and as hbm's solver takes it, with its
+// near-incompressibility factor (core/stable_step.hpp): the neck flesh under the occiput
+// set the latter at 2.753 us before the neck core's slope was limited (head_neck.cpp).
+TEST(M50Model, TimeStepAtTheDefaultMesh) {
+  const Fine& f = fine();
+  const ModelFiles files = model_files(f.model, f.options, f.report);
+  const auto dir = std::filesystem::temp_directory_path() / ("hbm_body_test_9dt_" + std::to_string(::getpid()));
+  write_m50(f.model, f.options, f.report, dir);
+  Diagnostics diagnostics;
+  const keyword::Deck deck = keyword::read_deck(dir / "main.k", diagnostics);
+  ASSERT_FALSE(diagnostics.has_errors()) << diagnostics.format_all();
+  inspect::InspectOptions options;
+  options.penetration = false;
+  const inspect::InspectReport r = inspect::inspect_deck(deck, files.manifest, options);
+  std::filesystem::remove_all(dir);
+  EXPECT_GE(r.timestep_min, 2.8e-3);
+  EXPECT_GE(r.timestep_hbm_min, 2.8e-3);
 }
 
 TEST(M50Model, ManifestIdsExistInTheDeck) {

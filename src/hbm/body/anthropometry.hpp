@@ -52,9 +52,13 @@ const BodyTargets& body_targets();
 // standard deviations used (see the .cpp for how each number is derived).
 const std::vector<Target>& region_mass_targets();
 
-// Lengths the generator chooses for the lower limb (E, see anthropometry.cpp): the VIVA+
-// 50M limb is a morph of its 50F model and is too short for a 1753 mm stature.
+// Lengths the generator chooses for the lower limb: the VIVA+ 50M limb is a morph of its
+// 50F model and is too short for a 1753 mm stature. Thigh: E (with the buttock-knee length
+// 610.6 mm [ANSUR]). Shank: C, the knee axis runs through the femoral epicondyles, so the
+// knee centre stands at the lateral femoral epicondyle height 490.1 mm [ANSUR] and the
+// ankle centre at the lateral malleolus height 71.9 mm [ANSUR]: 490.1 - 71.9 = 418.2 mm.
+// (A 426 mm shank put the knee 8 mm high: popliteal height +1.7 %.)
 inline constexpr double kThighLength = 432.0;  // hip joint centre -> knee joint centre
-inline constexpr double kShankLength = 426.0;  // knee joint centre -> ankle joint centre
+inline constexpr double kShankLength = 418.2;  // knee joint centre -> ankle joint centre
 
 }  // namespace hbm::body

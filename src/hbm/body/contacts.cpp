@@ -7,6 +7,8 @@
 // (SOFT = 1) formulations, so the deck writes SOFT = 1 until SOFT = 2 is built (kSoft).
 #include <fmt/format.h>
 
+#include <set>
+
 #include "hbm/body/sensors.hpp"
 #include "hbm/body/trunk.hpp"
 
@@ -71,25 +73,44 @@ void build_contacts(BodyModel& model, const RibCage& cage, const TrunkResult& tr
        "rib cage (slave) against the scapulae and clavicles (master)", 0.1, 1});
   add({"ribcage_tied_to_flesh", "CONTACT_TIED_NODES_TO_SURFACE", {"tie_slave"}, {"tie_master"}, "nodes", "segments",
        "outer edge of ribs, costal cartilage and sternum (slave nodes) tied to the inner surface of the thoracic "
-       "flesh; cartilage ends tied to the sternum and to the cartilage above (master segments)",
+       "and abdominal flesh; the ends of cartilages 1-7 tied to the sternum's lateral faces and the tips of "
+       "cartilages 8-10 to the cartilage above (master segments)",
        0.0, 0});
   add({"interior", "CONTACT_INTERIOR", foams, {}, "parts", "parts",
        "interior contact of the foam and tetrahedral parts: viscera, pelvis inner layer, joint caps", 0.0, 0});
 
-  // Sets used by the contacts.
-  std::vector<int> tie = cage.tie_nodes;
-  tie.insert(tie.end(), cage.cartilage_end_nodes.begin(), cage.cartilage_end_nodes.end());
+  // Sets used by the contacts. The tie's main segments: the flesh's inner surface and the
+  // faces the cartilage ends lie on (rib_ties.hpp). Its secondary nodes: the outer edge of
+  // the ribs, cartilages and sternum, and the cartilage ends, less the main segments' own
+  // nodes (a node is tied to a segment or carries tied nodes, not both) and the nodes of
+  // rigid bodies (a constraint tie cannot move them).
+  std::vector<char> rigid(mesh.nodes.size(), 0);
+  for (const Shell& sh : mesh.shells)
+    if (mesh.parts[sh.part].rigid)
+      for (int n : sh.n) rigid[n] = 1;
+  for (const RigidBody& b : model.bodies)
+    for (int n : b.extra_nodes) rigid[n] = 1;
+  // Flesh faces holding a node of an embedded bone (vertebrae, scapulae) are left out: a
+  // constraint tie cannot act on a rigid body (LS-DYNA; hbm would hold the node by a spring).
+  // The sternum's faces by the clavicles are kept: the manubrium's corners are held by the
+  // clavicle (bones.cpp), and cartilage 1 ends there (4 nodes, held by penalty springs).
+  std::vector<std::array<int, 4>> master;
+  for (const auto& q : trunk.cavity_wall)
+    if (!rigid[q[0]] && !rigid[q[1]] && !rigid[q[2]] && !rigid[q[3]]) master.push_back(q);
+  std::set<std::array<int, 4>> joint;
+  for (const auto& q : cage.joint_master)
+    if (joint.insert(q).second) master.push_back(q);
+  std::vector<char> excluded = rigid;
+  for (const auto& q : master)
+    for (int n : q) excluded[n] = 1;
+  std::vector<int> tie;
+  for (const std::vector<int>* list : {&cage.tie_nodes, &cage.cartilage_end_nodes})
+    for (int n : *list)
+      if (!excluded[n]) {
+        excluded[n] = 1;  // once
+        tie.push_back(n);
+      }
   model.node_sets["tie_slave"] = tie;
-  std::vector<std::array<int, 4>> master = trunk.cavity_wall;
-  const int sternum = mesh.part_index("sternum");
-  for (const Shell& sh : mesh.shells) {
-    const std::string& n = mesh.parts[sh.part].name;
-    if (sh.part == sternum || n == "cartilage_7_left" || n == "cartilage_7_right" || n == "cartilage_8_left" ||
-        n == "cartilage_8_right" || n == "cartilage_9_left" || n == "cartilage_9_right" || n == "junction_7_left" ||
-        n == "junction_7_right" || n == "junction_8_left" || n == "junction_8_right" || n == "junction_9_left" ||
-        n == "junction_9_right")
-      master.push_back(sh.n);
-  }
   model.segment_sets["tie_master"] = master;
   // Thoracic skin within 40 mm of a clavicle.
   std::vector<std::array<int, 4>> skin;

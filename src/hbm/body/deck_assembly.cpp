@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <set>
+#include <string_view>
 
 #include "hbm/body/materials.hpp"
 
@@ -46,6 +47,15 @@ int add_segment_set(Deck& deck, int sid, const std::vector<std::array<int, 4>>& 
 }
 
 void id_card(Keyword& kw, int id, const std::string& heading) { kw.add_card("id").set("ID", id).set("HEADING", heading); }
+
+// Storage for n cards at once: at --mesh-size 3 the node and element keywords hold
+// millions of cards, and growing them card by card copies hundreds of MB.
+void reserve_cards(Keyword& kw, std::string_view card, std::size_t n) {
+  kw.cards.reserve(n);
+  kw.values.reserve(n * kw.spec->card(card)->fields.size());
+}
+
+constexpr const char* kNodeFields[8] = {"N1", "N2", "N3", "N4", "N5", "N6", "N7", "N8"};
 
 }  // namespace
 
@@ -126,33 +136,44 @@ ModelDecks assemble_decks(const BodyModel& model, const std::string& title) {
   }
 
   // ---------------------------------------------------------------- nodes and elements
+  // The two biggest decks, built side by side: each section fills its own Deck.
+#pragma omp parallel sections
   {
-    Keyword& kw = nodes.add("NODE");
-    for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
-      const Vec3& p = mesh.nodes[i];
-      kw.add_card("1").set("NID", node_id(static_cast<int>(i))).set("X", p.x()).set("Y", p.y()).set("Z", p.z());
+#pragma omp section
+    {
+      Keyword& kw = nodes.add("NODE");
+      reserve_cards(kw, "1", mesh.nodes.size());
+      for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+        const Vec3& p = mesh.nodes[i];
+        kw.add_card("1").set("NID", node_id(static_cast<int>(i))).set("X", p.x()).set("Y", p.y()).set("Z", p.z());
+      }
     }
-    Keyword& solids = elements.add("ELEMENT_SOLID");
-    for (std::size_t e = 0; e < mesh.solids.size(); ++e) {
-      const Solid& s = mesh.solids[e];
-      keyword::CardBuilder c = solids.add_card("1");
-      c.set("EID", kSolidIdBase + static_cast<int>(e) + 1).set("PID", s.part + 1);
-      for (int k = 0; k < 8; ++k) c.set(fmt::format("N{}", k + 1), node_id(s.n[k]));
-    }
-    Keyword& shells = elements.add("ELEMENT_SHELL");
-    for (std::size_t e = 0; e < mesh.shells.size(); ++e) {
-      const Shell& s = mesh.shells[e];
-      keyword::CardBuilder c = shells.add_card("1");
-      c.set("EID", kShellIdBase + static_cast<int>(e) + 1).set("PID", s.part + 1);
-      for (int k = 0; k < 4; ++k) c.set(fmt::format("N{}", k + 1), node_id(s.n[k]));
-    }
-    if (!mesh.masses.empty()) {
-      Keyword& masses = elements.add("ELEMENT_MASS");
-      for (std::size_t e = 0; e < mesh.masses.size(); ++e)
-        masses.add_card("1")
-            .set("EID", kMassIdBase + static_cast<int>(e) + 1)
-            .set("NID", node_id(mesh.masses[e].node))
-            .set("MASS", mesh.masses[e].mass);
+#pragma omp section
+    {
+      Keyword& solids = elements.add("ELEMENT_SOLID");
+      reserve_cards(solids, "1", mesh.solids.size());
+      for (std::size_t e = 0; e < mesh.solids.size(); ++e) {
+        const Solid& s = mesh.solids[e];
+        keyword::CardBuilder c = solids.add_card("1");
+        c.set("EID", kSolidIdBase + static_cast<int>(e) + 1).set("PID", s.part + 1);
+        for (int k = 0; k < 8; ++k) c.set(kNodeFields[k], node_id(s.n[k]));
+      }
+      Keyword& shells = elements.add("ELEMENT_SHELL");
+      reserve_cards(shells, "1", mesh.shells.size());
+      for (std::size_t e = 0; e < mesh.shells.size(); ++e) {
+        const Shell& s = mesh.shells[e];
+        keyword::CardBuilder c = shells.add_card("1");
+        c.set("EID", kShellIdBase + static_cast<int>(e) + 1).set("PID", s.part + 1);
+        for (int k = 0; k < 4; ++k) c.set(kNodeFields[k], node_id(s.n[k]));
+      }
+      if (!mesh.masses.empty()) {
+        Keyword& masses = elements.add("ELEMENT_MASS");
+        for (std::size_t e = 0; e < mesh.masses.size(); ++e)
+          masses.add_card("1")
+              .set("EID", kMassIdBase + static_cast<int>(e) + 1)
+              .set("NID", node_id(mesh.masses[e].node))
+              .set("MASS", mesh.masses[e].mass);
+      }
     }
   }
 
@@ -421,9 +442,12 @@ ModelDecks assemble_decks(const BodyModel& model, const std::string& title) {
   for (const char* f : {"nodes.k", "parts.k", "elements.k", "contacts.k", "joints.k", "sensors.k"})
     include.add_card("1").set("FILENAME", f);
 
-  out.files = {{"main.k", std::move(main)},         {"nodes.k", std::move(nodes)},       {"parts.k", std::move(parts)},
-               {"elements.k", std::move(elements)}, {"contacts.k", std::move(contacts)}, {"joints.k", std::move(joints)},
-               {"sensors.k", std::move(sensors)}};
+  // One by one: a braced list would copy every deck (its elements are const).
+  const std::pair<const char*, Deck*> files[] = {{"main.k", &main},         {"nodes.k", &nodes},
+                                                 {"parts.k", &parts},       {"elements.k", &elements},
+                                                 {"contacts.k", &contacts}, {"joints.k", &joints},
+                                                 {"sensors.k", &sensors}};
+  for (const auto& [name, deck] : files) out.files.emplace_back(name, std::move(*deck));
   return out;
 }
 

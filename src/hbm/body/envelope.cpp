@@ -34,8 +34,13 @@ bool LimbEnvelope::inside(const Vec3& p, double clearance) const {
   // Beyond the first and last station the end sections continue; the clip planes end it.
   const Vec3 radial = q - t * axis;
   const double rho = radial.norm();
+  // Most points cast_ray and the exclusions ask about are well inside or well outside:
+  // no angle needed for them.
+  const Egg egg = egg_at(t);
+  if (rho <= egg.inner_bound() + clearance) return true;
+  if (rho > egg.outer_bound() + clearance) return false;
   const double theta = std::atan2(radial.dot(e2), radial.dot(e1));
-  return rho <= radius(t, theta) + clearance;
+  return rho <= egg.radius(theta) + clearance;
 }
 
 void LimbEnvelope::bounds(Vec3& lo, Vec3& hi) const {

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "hbm/body/bone_surface.hpp"
 #include "hbm/body/bones.hpp"
 #include "hbm/body/head_neck.hpp"
 #include "hbm/body/joints.hpp"
@@ -34,6 +35,10 @@ BodyModel generate_m50(const GenerateOptions& options, GenerateReport* report) {
   build_sensors(model, s, cage, head);
   build_contacts(model, cage, trunk_mesh);
   const std::vector<RegionMass> regions = balance_masses(model);
+  // Rigid bone surfaces refined for contact after the mass balance, which keeps the
+  // bodies' mass and inertia of the flesh-sized surface (bone_surface.hpp).
+  BoneSurfaceStats bone_surface;
+  if (options.refine_bones) bone_surface = refine_bone_surfaces(model);
 
   if (report) {
     GenerateReport& r = *report;
@@ -52,6 +57,10 @@ BodyModel generate_m50(const GenerateOptions& options, GenerateReport* report) {
       (l.kind == LineElement::Kind::Beam6Dof || l.kind == LineElement::Kind::LoadCell ? r.n_beam : r.n_discrete) += 1;
     r.total_mass = 0.0;
     for (const RegionMass& m : regions) r.total_mass += m.total();
+    if (bone_surface.rigid_shells_after > bone_surface.rigid_shells_before)
+      r.notes.push_back(fmt::format("rigid bone shells subdivided for contact (edges about {:.1f} mm): {} -> {}",
+                                    bone_surface.target, bone_surface.rigid_shells_before,
+                                    bone_surface.rigid_shells_after));
     if (trunk_mesh.min_flesh < 8.0 - 1e-9)
       r.notes.push_back(fmt::format("torso flesh thinned to {:.1f} mm by the arms", trunk_mesh.min_flesh));
     r.notes.push_back(

@@ -21,6 +21,7 @@ namespace hbm::body {
 struct GenerateOptions {
   double mesh_size = 9.0;  // target flesh element edge (mm); 3 gives the detailed-model density
   unsigned seed = 0;       // recorded only: the M50 model has no random input
+  bool refine_bones = true;  // rigid bone shells subdivided to about 5 mm (bone_surface.hpp)
 };
 
 struct GenerateReport {

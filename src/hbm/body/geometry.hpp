@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "hbm/core/types.hpp"
@@ -86,6 +87,20 @@ struct Egg {
     return term > 0 ? std::pow(term, -1.0 / q) : std::min(a, b);
   }
   Egg scaled(double f) const { return {front * f, back * f, left * f, right * f, p, p_back}; }
+  // Radii within and beyond radius(theta) at every angle, for inside tests that skip the
+  // angle. With exponents q >= 2 the outline is nowhere nearer than the smallest of the
+  // four radii and nowhere farther than the largest times 2^(1/2 - 1/q) < sqrt(2); with
+  // 1 <= q <= 2, nowhere farther than the largest. The margins are far above the rounding
+  // of radius(), so a test against them answers as one against radius() would.
+  double inner_bound() const {
+    if (p < 2.0 || (p_back > 0.0 && p_back < 2.0)) return 0.0;
+    return std::min({front, back, left, right}) * (1.0 - 1e-9);
+  }
+  double outer_bound() const {
+    const double q = std::max(p, p_back), q_min = p_back > 0.0 ? std::min(p, p_back) : p;
+    if (q_min < 1.0) return std::numeric_limits<double>::infinity();
+    return std::max({front, back, left, right}) * (q <= 2.0 ? 1.0 : std::sqrt(2.0)) * (1.0 + 1e-9);
+  }
 };
 
 inline Egg lerp(const Egg& a, const Egg& b, double t) {

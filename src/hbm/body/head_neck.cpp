@@ -7,10 +7,13 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <tuple>
 
+#include "hbm/body/neck_base.hpp"
 #include "hbm/body/segment.hpp"
 
 namespace hbm::body {
@@ -22,6 +25,7 @@ constexpr double kJawBack = -140.0;   // the face/jaw primitive lies in front of
 // The neck's section (E, ANSUR circumferences): base and mid height.
 constexpr Egg kNeckBase{92, 45, 66, 66, 2.2, 2.2}, kNeckMid{86, 40, 59, 59, 2.2, 2.2};
 constexpr double kNeckBoneRx = 10.0, kNeckFloor = 4.0;
+constexpr double kCoreSlope = 0.7;  // largest change of the neck core extents per mm along the column
 
 bool in_ellipsoid(const Vec3& p, const Vec3& c, const Vec3& a) {
   const Vec3 q = (p - c).cwiseQuotient(a);
@@ -229,7 +233,13 @@ HeadNeck build_head_neck(BodyModel& model, const Skeleton& s, const TrunkGeometr
     const double core_cell = neck_core_cell;
     ts.bone = bone_block(nt, 0.6 * 88, 0.6 * 42, 0.6 * 62, 0.6 * 62, kNeckBoneRx, 14.0);
     std::vector<std::vector<double>> outer(K + 1, std::vector<double>(nt)), floor = outer;
-    auto fit_levels = [&]() {
+    // The core rectangle's extents may change by at most kCoreSlope per unit length between
+    // levels: under the occiput the outline (and with it the fitted core) narrows by 15 mm
+    // within one level, and the two thin flesh rings over that sloping core side were sheared
+    // into 1 mm thin cells, the neck's (and the model's) incompressible time step. Capping
+    // the core from the narrow level outwards moves only inner nodes: the outline stays.
+    using Extents = std::array<double, 4>;  // front, back, left, right
+    auto fit_pass = [&](const std::vector<Extents>* caps) {
       ts.levels.clear();
       for (int k = 0; k <= K; ++k) {
         const double v = double(k) / K;
@@ -249,12 +259,34 @@ HeadNeck build_head_neck(BodyModel& model, const Skeleton& s, const TrunkGeometr
           return cast_ray(f.origin, d, 1.0, 300.0, own, &exclusion, 0.5 + h * h / (8.0 * 80.0));
         };
         fit_core(level, ts, outline, 0.6, kNeckBoneRx, 14.0, core_cell, kNeckFloor);
+        if (caps) {
+          const Extents& c = (*caps)[k];
+          level.front = std::min(level.front, c[0]);
+          level.back = std::min(level.back, c[1]);
+          level.left = std::min(level.left, c[2]);
+          level.right = std::min(level.right, c[3]);
+          for (int j = 0; j < nt; ++j) level.outer[j] = outline(ray_direction(ts, level, j));
+        }
         for (int j = 0; j < nt; ++j) {
           floor[k][j] = (rectangle_node(ts, level, j) - f.origin).norm() + kNeckFloor;
           outer[k][j] = level.outer[j];
         }
         ts.levels.push_back(level);
       }
+    };
+    auto fit_levels = [&]() {
+      fit_pass(nullptr);
+      std::vector<Extents> caps(K + 1);
+      for (int k = 0; k <= K; ++k) {
+        caps[k].fill(1e30);
+        for (int q = 0; q <= K; ++q) {
+          const TubeLevel& l = ts.levels[q];
+          const double slack = kCoreSlope * std::abs(k - q) * level_ds;
+          const Extents e{l.front, l.back, l.left, l.right};
+          for (int i = 0; i < 4; ++i) caps[k][i] = std::min(caps[k][i], e[i] + slack);
+        }
+      }
+      fit_pass(&caps);
     };
     fit_levels();
     // The bone block's place along e1 for the whole column: the split of the free core cells
@@ -289,6 +321,8 @@ HeadNeck build_head_neck(BodyModel& model, const Skeleton& s, const TrunkGeometr
         ts.levels[k].outer[j] = outer[k][j];
         mean_ring += outer[k][j] - floor[k][j] + 4.0;
       }
+    // The base edge off the thoracic inlet's rim (neck_base.hpp).
+    clear_inlet_rim(ts, ts.levels[0], trunk, kInletRimMargin);
     mean_ring /= double(K + 1) * nt;
     ts.radial = graded_radial(std::max(2, static_cast<int>(std::lround(mean_ring / (1.05 * h)))), 1.1);
     // Cervical bodies C7..C1 by height along the column (their endplates), then the core.

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "hbm/body/anthropometry.hpp"
@@ -24,6 +25,20 @@ double riener_knee(double a, double k, double h) {
 
 double riener_ankle(double a, double k) {
   return std::exp(2.1016 - 0.0843 * a - 0.0176 * k) - std::exp(-7.9763 + 0.1949 * a + 0.0008 * k) - 1.792;
+}
+
+std::vector<std::pair<double, double>> passive_moment_curve(double initial_deg, double lo_deg, double hi_deg,
+                                                            const std::function<double(double)>& moment) {
+  // Anatomical angles: the 5-degree grid of the source tables within [lo, hi] and the
+  // initial angle itself, so that the linear interpolation is exact (zero) there.
+  std::vector<double> angles{initial_deg};
+  for (double a = 5.0 * std::ceil(lo_deg / 5.0); a <= hi_deg + 1e-9; a += 5.0)
+    if (std::abs(a - initial_deg) > 1e-6) angles.push_back(a);
+  std::sort(angles.begin(), angles.end());
+  const double m0 = moment(initial_deg);
+  std::vector<std::pair<double, double>> curve;
+  for (double a : angles) curve.push_back({deg(a - initial_deg), -(moment(a) - m0)});
+  return curve;
 }
 
 namespace {
@@ -180,11 +195,8 @@ void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trun
       j.positioning = true;
       j.has_stiffness = true;
       JointStiffness& st = j.stiffness;
-      const double m0 = riener_knee(0.0, knee_flexion, hip_flexion);
-      for (double d = -knee_flexion; d <= 140.0 - knee_flexion + 1e-9; d += 5.0) {
-        // Restoring moment for a rotation d from the seated posture (moment-free there).
-        st.moment[0].push_back({deg(d), -(riener_knee(0.0, knee_flexion + d, hip_flexion) - m0)});
-      }
+      st.moment[0] = passive_moment_curve(knee_flexion, 0.0, 140.0,
+                                          [&](double k) { return riener_knee(0.0, k, hip_flexion); });
       st.damping[0] = 500.0;  // 0.5 N m s/rad (E)
       st.stop_neg[0] = -knee_flexion;
       st.stop_pos[0] = 140.0 - knee_flexion;
@@ -210,9 +222,8 @@ void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trun
       j.positioning = true;
       j.has_stiffness = true;
       JointStiffness& st = j.stiffness;
-      const double m0 = riener_ankle(0.0, knee_flexion);
-      for (double d = -20.0; d <= 45.0 + 1e-9; d += 5.0)
-        st.moment[0].push_back({deg(d), -(riener_ankle(d, knee_flexion) - m0)});
+      // The foot is built at a neutral ankle (skeleton.cpp: sole perpendicular to the shank).
+      st.moment[0] = passive_moment_curve(0.0, -20.0, 45.0, [&](double a) { return riener_ankle(a, knee_flexion); });
       st.damping[0] = 500.0;
       st.stop_neg[0] = -20.0;
       st.stop_pos[0] = 45.0;

@@ -11,6 +11,10 @@
 //   ribs:  spherical costovertebral joints; acromio-clavicular joints;
 //   load cells: a stiff zero-length discrete beam across the femur and tibia cuts.
 
+#include <functional>
+#include <utility>
+#include <vector>
+
 #include "hbm/body/body_model.hpp"
 #include "hbm/body/bones.hpp"
 #include "hbm/body/limbs.hpp"
@@ -26,5 +30,18 @@ void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trun
 // ankle plantarflexion, hip flexion positive (joints.md section 2).
 double riener_knee(double ankle, double knee, double hip);
 double riener_ankle(double ankle, double knee);
+
+// The moment-angle curve of *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED for a passive joint law
+// `moment(anatomical angle, deg)` (N m, positive in the angle's sense) of a joint that starts
+// at `initial_deg`. LS-DYNA (and hbm, constraints/joint_stiffness.hpp) measure the angle from
+// the initial configuration and the curve gives the resisting moment, so the curve is
+//   M_curve(d) = -(moment(initial + d) - moment(initial)),  d in rad,
+// sampled at the anatomical angles of the 5-degree grid in [lo, hi] and at d = 0 exactly.
+// The seated posture is the model's reference configuration: the deck starts at rest, so it
+// carries no passive moment there (the constant moment(initial) stands for the muscle tone
+// and seat support that hold a sitting person still); away from it the curve follows the
+// published relation's change with the anatomical angle (docs/body_model.md).
+std::vector<std::pair<double, double>> passive_moment_curve(double initial_deg, double lo_deg, double hi_deg,
+                                                            const std::function<double(double)>& moment);
 
 }  // namespace hbm::body

@@ -1,8 +1,10 @@
 // Limb segments. Cross-section radii are estimates (E) sized to ANSUR II circumferences of
 // the matched 50th-percentile subset (anthropometry-m50.md section 5): upper thigh 594.9,
 // lower thigh 393.3, calf 377.5, ankle 223.7, biceps 341.3 (flexed), forearm 300.5,
-// wrist 172.8, hand breadth 87.4, foot breadth 100.5, heel breadth 71.2 mm; the knee top
-// 52 mm above the knee centre gives the sitting knee height 550.9 mm. Bone radii from
+// wrist 172.8, hand breadth 87.4, foot breadth 100.5, heel breadth 71.2 mm; the thigh's
+// front 58-61 mm above the knee axis near the knee gives the knee top 60.8 mm above the
+// knee centre that ANSUR's knee height sitting 550.9 less the lateral femoral epicondyle
+// height 490.1 mm implies (knee height sitting 550.8 mm at 9 mm). Bone radii from
 // skeleton-geometry.md section 6 (E).
 #include "hbm/body/limbs.hpp"
 
@@ -130,7 +132,7 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
       spec.bone_rx = spec.bone_ry = 11.0;
       spec.bones = {{8.0, env.length - 10.0, bone_part}};
       spec.caps = {{s.gh[side], 28.0, cap("shoulder", "humerus", "upper_arm")},
-                   {s.elbow[side], 26.0, cap("elbow", "humerus", "upper_arm")}};
+                   {s.elbow[side], 26.0, cap("elbow", "humerus", "upper_arm"), CapLayer::Last}};
       spec.exclusion = &torso_core;
       spec.flesh_part = flesh("upper_arm", "upper_arm", "flesh_arm");
       set.upper_arm[side] = build_segment(model, spec);
@@ -155,8 +157,8 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
       spec.bone_rx = 10.0;
       spec.bone_ry = 10.0;
       spec.bones = {{10.0, env.length - 8.0, bone_part}};
-      spec.caps = {{s.elbow[side], 26.0, cap("elbow", "forearm", "forearm_hand")},
-                   {s.wrist[side], 22.0, cap("wrist", "forearm", "forearm_hand")}};
+      spec.caps = {{s.elbow[side], 26.0, cap("elbow", "forearm", "forearm_hand"), CapLayer::First},
+                   {s.wrist[side], 22.0, cap("wrist", "forearm", "forearm_hand"), CapLayer::Last}};
       spec.flesh_part = flesh("forearm", "forearm_hand", "flesh_arm");
       set.forearm[side] = build_segment(model, spec);
       set.envelopes.push_back(env);
@@ -181,7 +183,7 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
       spec.bone_rx = 14.0;
       spec.bone_ry = 6.0;
       spec.bones = {{10.0, 0.55 * env.length, bone_part}};
-      spec.caps = {{s.wrist[side], 22.0, cap("wrist", "hand", "forearm_hand")}};
+      spec.caps = {{s.wrist[side], 22.0, cap("wrist", "hand", "forearm_hand"), CapLayer::First}};
       spec.flesh_part = flesh("hand", "forearm_hand", "flesh_arm");
             set.hand[side] = build_segment(model, spec);
       set.envelopes.push_back(env);
@@ -192,8 +194,8 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
                                        {{0.0, 72, 88, 84, 88},
                                         {0.2, 78, 88, 85, 86},
                                         {0.55, 68, 72, 72, 66},
-                                        {0.88, 55, 60, 58, 55},
-                                        {1.0, 52, 58, 55, 52}});
+                                        {0.88, 61, 60, 58, 55},
+                                        {1.0, 58, 58, 55, 52}});
       clip_between(env, hip, knee);
       // Thighs meet at the mid-sagittal plane.
       env.clips.push_back({Vec3(0.0, 0.0, 0.0), -lateral});
@@ -211,7 +213,7 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
       spec.bone_rx = spec.bone_ry = 14.0;
       spec.bones = {{10.0, 0.5 * L, p1}, {0.5 * L + 1e-3, L - 12.0, p2}};
       spec.caps = {{s.hip[side], 40.0, cap("hip", "femur", "thigh")},
-                   {s.knee[side], 36.0, cap("knee", "femur", "thigh")}};
+                   {s.knee[side], 36.0, cap("knee", "femur", "thigh"), CapLayer::Last}};
       spec.flesh_part = flesh("thigh", "thigh", "flesh_leg");
       spec.clearance = 0.5;
       set.thigh[side] = build_segment(model, spec);
@@ -241,8 +243,8 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
       spec.t_end = L;
       spec.bone_rx = spec.bone_ry = 13.0;
       spec.bones = {{12.0, 0.5 * L, p1}, {0.5 * L + 1e-3, L - 10.0, p2}};
-      spec.caps = {{s.knee[side], 36.0, cap("knee", "tibia", "leg")},
-                   {s.ankle[side], 26.0, cap("ankle", "tibia", "leg")}};
+      spec.caps = {{s.knee[side], 36.0, cap("knee", "tibia", "leg"), CapLayer::First},
+                   {s.ankle[side], 26.0, cap("ankle", "tibia", "leg"), CapLayer::Last}};
       spec.flesh_part = flesh("leg", "leg", "flesh_leg");
             set.shank[side] = build_segment(model, spec);
       set.envelopes.push_back(env);

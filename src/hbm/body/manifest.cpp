@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <exception>
+#include <vector>
+
 #include "hbm/body/anthropometry.hpp"
 #include "hbm/body/deck_assembly.hpp"
 #include "hbm/body/generate.hpp"
@@ -210,7 +213,20 @@ void write_m50(const BodyModel& model, const GenerateOptions& options, const Gen
                const std::filesystem::path& dir) {
   const ModelFiles files = model_files(model, options, report);
   std::filesystem::create_directories(dir);
-  for (const auto& [name, deck] : files.decks.files) keyword::write_deck(deck, dir / name);
+  // The files are written side by side (nodes.k and elements.k take most of the time at
+  // --mesh-size 3). Each file is its own, so the bytes do not depend on the threads.
+  const auto& decks = files.decks.files;
+  std::vector<std::exception_ptr> failed(decks.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t i = 0; i < decks.size(); ++i) {
+    try {
+      keyword::write_deck(decks[i].second, dir / decks[i].first);
+    } catch (...) {
+      failed[i] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
   write_file_atomically(dir / "manifest.json", files.manifest);
 }
 

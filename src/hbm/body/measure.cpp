@@ -7,6 +7,11 @@
 
 namespace hbm::body {
 
+namespace {
+constexpr double kCogAboveTragion = 26.4;           // S [VIVA] head.md, head anatomical frame
+constexpr double kEctocanthusAboveFrankfort = 17.0;  // C [ANSUR] 130.9 - (915.2 - 801.3)
+}  // namespace
+
 std::vector<Measure> measure_body(const BodyModel& model, const Skeleton& s) {
   const Mesh& mesh = model.mesh;
   const BodyTargets& t = body_targets();
@@ -64,14 +69,25 @@ std::vector<Measure> measure_body(const BodyModel& model, const Skeleton& s) {
     rear = std::min(rear, p.x() - knee.x());
     if (p.x() < hip.x() + 150.0) breadth = std::max(breadth, std::abs(p.y()));
   }
-  const Vec3 eye = landmark("orbit_mid");
+  // Eye height sitting as ANSUR takes it: seat to the ectocanthus (outer eye corner), sitting
+  // erect with the head in the Frankfort plane, i.e. the sitting height less the ectocanthus'
+  // depth below the vertex along the head's vertical axis (the Frankfort normal). The
+  // generator builds the head from its centre of gravity: the tragion (Frankfort plane) 26.4
+  // mm below the CoG ([VIVA] head.md) and the vertex 130.9 mm above the tragion ([ANSUR]).
+  // The ectocanthus lies 17.0 mm above the Frankfort plane (C, [ANSUR] means: tragion-top of
+  // head 130.9 less sitting height minus eye height sitting, 915.2 - 801.3 = 113.9).
+  // (The VIVA+ orbit landmark is the orbitale, a Frankfort-plane point 17 mm below the eye,
+  // and VIVA+'s bony meatus sits 14 mm below the tragion of its own head.md CoG offset: a
+  // straight sacral-plate-to-orbitale line read 1.2 % short.)
+  const Vec3 head_up = (s.vertex - s.head_cog).normalized();
+  const double eye_below_vertex = (vertex - s.head_cog).dot(head_up) + kCogAboveTragion - kEctocanthusAboveFrankfort;
   std::vector<Measure> m;
   m.push_back({"stature", ankle_height + L_shank + L_thigh + pelvis_chain + trunk_chain, t.stature, 0.0,
                "ankle height + shank + thigh + |sacral plate - H| + |vertex - sacral plate|"});
   m.push_back({"sitting_height", h_seat + pelvis_chain + trunk_chain, t.sitting_height, t.sitting_height_sd,
                "H above the lowest buttock node + |sacral plate - H| + |vertex - sacral plate|"});
-  m.push_back({"eye_height_sitting", h_seat + pelvis_chain + (eye - s.l5s1).norm(), t.eye_height_sitting, 22.5,
-               "as sitting height, to the mid-orbit landmark"});
+  m.push_back({"eye_height_sitting", h_seat + pelvis_chain + trunk_chain - eye_below_vertex, t.eye_height_sitting, 22.5,
+               "sitting height - ectocanthus depth below the vertex along the head axis (Frankfort plane)"});
   m.push_back({"knee_height_sitting", ankle_height + L_shank + knee_top, t.knee_height_sitting, 12.9,
                "ankle height + shank + thigh upper surface above its axis at the knee"});
   m.push_back({"popliteal_height", ankle_height + L_shank - underside, t.popliteal_height, 13.2,

@@ -6,7 +6,8 @@
 //                    + |sacral plate - H-point| + |vertex - sacral plate|;
 //   sitting height = H-point above the lowest buttock node + |sacral plate - H-point|
 //                    + |vertex - sacral plate|;
-//   eye height sitting: the same with the mid-orbit point for the vertex;
+//   eye height sitting = sitting height - the ectocanthus' depth below the vertex along the
+//                        head's vertical axis (head in the Frankfort plane, see the .cpp);
 //   knee height sitting = ankle height + shank + knee top above the knee centre along the shank;
 //   popliteal height    = ankle height + shank - thigh underside below the knee centre,
 //                         30-50 mm behind it, across the thigh axis;

@@ -17,6 +17,7 @@
 #include <limits>
 
 #include "hbm/body/anthropometry.hpp"
+#include "hbm/body/rib_ties.hpp"
 
 namespace hbm::body {
 
@@ -70,7 +71,8 @@ std::vector<SurfacePoint> resample(const std::vector<SurfacePoint>& path, const 
 // A tube of n_around nodes per station along surface stations; the section is a diamond
 // (n_around = 4) or an octagon (8) with its outer node on C.
 struct TubeSections {
-  std::vector<std::vector<int>> ring;  // [station][m], m = 0 the outer node
+  std::vector<std::vector<int>> ring;  // [station][m], m = 0 the node on the section's radial axis
+  std::vector<int> outer;              // [station]: the section's node on C (tied to the flesh)
 };
 
 // Outward unit normal of C at (u, theta), by central differences of on_cavity.
@@ -111,6 +113,7 @@ TubeSections make_sections(Mesh& mesh, const TrunkGeometry& trunk, const std::ve
     normal[i] = sum.normalized();
     centre[i] = trunk.on_cavity(st[i].u, st[i].theta, 0.0) - centre_inset * normal[i];
   }
+  std::vector<double> lift;
   for (int i = 0; i < n; ++i) {
     const Vec3 tangent = (centre[std::min(i + 1, n - 1)] - centre[std::max(i - 1, 0)]).normalized();
     const Vec3 wall = perpendicular(normal[i], tangent);
@@ -124,7 +127,35 @@ TubeSections make_sections(Mesh& mesh, const TrunkGeometry& trunk, const std::ve
       const double phi = 2.0 * kPi * m / n_around;
       ring[m] = mesh.add_node(centre[i] + half_depth * std::cos(phi) * radial + half_height * std::sin(phi) * binormal);
     }
+    // The section touches C with its outermost node, which it is tied to the flesh by: rolled
+    // into the rib plane, that is not always m = 0 (whose depth is then up to 2 mm, while a
+    // corner of the height axis stood 2 mm out in the flesh), so the section moves along C's
+    // normal until its outermost node lies on C's tangent plane; the moves are averaged over
+    // +-2 stations (as the normal): station by station they bend the rib in its height
+    // direction and cost 1 % of its shells' time step. seat_cage (rib_ties.hpp) does the rest.
+    const Vec3 on_c = trunk.on_cavity(st[i].u, st[i].theta, 0.0);
+    int top = 0;
+    double out = -1e30;
+    for (int m = 0; m < n_around; ++m) {
+      const double e = (mesh.nodes[ring[m]] - on_c).dot(normal[i]);
+      if (e > out + 1e-9) {
+        out = e;
+        top = m;
+      }
+    }
     t.ring.push_back(ring);
+    t.outer.push_back(ring[top]);
+    lift.push_back(out);
+  }
+  for (int i = 0; i < n; ++i) {
+    double sum = 0.0, w = 0.0;
+    for (int d = -2; d <= 2; ++d) {
+      const int j = i + d;
+      if (j < 0 || j >= n) continue;
+      sum += (3.0 - std::abs(d)) * lift[j];
+      w += 3.0 - std::abs(d);
+    }
+    for (int m = 0; m < n_around; ++m) mesh.nodes[t.ring[i][m]] -= sum / w * normal[i];
   }
   return t;
 }
@@ -274,6 +305,7 @@ RibCage build_ribcage(BodyModel& model, const TrunkGeometry& trunk, const Skelet
       sn[i][j][0] = mesh.add_node(trunk.on_cavity(u, theta, 0.0));
       sn[i][j][1] = mesh.add_node(trunk.on_cavity(u, theta, kSternumDepth));
       cage.tie_nodes.push_back(sn[i][j][0]);
+      cage.tie_groups.push_back({sn[i][j][0], sn[i][j][1]});
     }
   }
   for (int i = 0; i < n_long; ++i)
@@ -283,10 +315,13 @@ RibCage build_ribcage(BodyModel& model, const TrunkGeometry& trunk, const Skelet
       mesh.add_quad(sternum_shell, {a[0], d[0], c[0], b[0]});  // anterior
       mesh.add_quad(sternum_shell, {a[1], b[1], c[1], d[1]});  // posterior
     }
+  // The lateral faces, on which the costal cartilages 1-7 end (costosternal joints).
+  std::vector<std::array<int, 4>> sternum_lateral;
   for (int i = 0; i < n_long; ++i) {
-    mesh.add_quad(sternum_shell, {sn[i][0][0], sn[i][0][1], sn[i + 1][0][1], sn[i + 1][0][0]});
-    mesh.add_quad(sternum_shell, {sn[i][n_across][0], sn[i + 1][n_across][0], sn[i + 1][n_across][1], sn[i][n_across][1]});
+    sternum_lateral.push_back({sn[i][0][0], sn[i][0][1], sn[i + 1][0][1], sn[i + 1][0][0]});
+    sternum_lateral.push_back({sn[i][n_across][0], sn[i + 1][n_across][0], sn[i + 1][n_across][1], sn[i][n_across][1]});
   }
+  for (const auto& q : sternum_lateral) mesh.add_quad(sternum_shell, q);
   for (int j = 0; j < n_across; ++j) {
     mesh.add_quad(sternum_shell, {sn[0][j][0], sn[0][j + 1][0], sn[0][j + 1][1], sn[0][j][1]});
     mesh.add_quad(sternum_shell, {sn[n_long][j][0], sn[n_long][j][1], sn[n_long][j + 1][1], sn[n_long][j + 1][0]});
@@ -301,6 +336,7 @@ RibCage build_ribcage(BodyModel& model, const TrunkGeometry& trunk, const Skelet
     std::vector<SurfacePoint> stations;
     TubeSections sections;
     int cartilage_first = 0;
+    int tip = -1;  // cartilages 8-10: the node of the end section tied to the cartilage above
   };
   std::array<std::vector<Built>, 2> built;
   std::vector<Vec3> prev_cart;  // centre lines of the cartilages above, 5 on (left side)
@@ -427,13 +463,16 @@ RibCage build_ribcage(BodyModel& model, const TrunkGeometry& trunk, const Skelet
       // the cartilage above where it reaches it (E: the model does not fuse them).
       const std::vector<Vec3> full = to_xyz(trunk, full_path, kHalfDepth);
       double arc = 0.0;
-      bool started = false;
+      bool started = false, met = false;
+      std::vector<double> cart_gap, cart_arc;  // per point of cart
       for (std::size_t i = 1; i < full_path.size(); ++i) {
         const double step = (full[i] - full[i - 1]).norm();
         arc += step;
         if (arc < length - 1e-9) continue;
         if (!started) {
           cart.push_back(end);
+          cart_gap.push_back(1e30);
+          cart_arc.push_back(length);
           started = true;
         }
         // It ends where it reaches a cartilage above (section edges in touch, plus the shell
@@ -443,9 +482,23 @@ RibCage build_ribcage(BodyModel& model, const TrunkGeometry& trunk, const Skelet
         for (const Vec3& c : prev_cart) gap = std::min(gap, (q - c).norm());
         // (At least two elements of cartilage are kept: a shorter end element would set the
         // time step.)
-        if (arc >= length + 2.0 * spacing && gap < 2.0 * kHalfHeight + 1.5) break;
+        if (arc >= length + 2.0 * spacing && gap < 2.0 * kHalfHeight + 1.5) {
+          met = true;
+          break;
+        }
         cart.push_back(full_path[i]);
+        cart_gap.push_back(gap);
+        cart_arc.push_back(arc);
         if (arc >= length + kCartilage[k - 1]) break;
+      }
+      // Running parallel below the cartilage above without reaching it (10 under 9), it ends
+      // where it comes closest, which its tip is then bent up to meet (below): run on to its
+      // full length it ended 30 mm beyond cartilage 9, on nothing.
+      if (!met && cart.size() > 2) {
+        std::size_t closest = 0;
+        for (std::size_t j = 0; j < cart.size(); ++j)
+          if (cart_arc[j] >= length + 2.0 * spacing && (closest == 0 || cart_gap[j] < cart_gap[closest])) closest = j;
+        if (closest > 0) cart.resize(closest + 1);
       }
       if (cart.size() < 2) cart = {end, {end.u + dir.u * 15.0, end.theta + dir.theta * 15.0}};
     } else {
@@ -474,6 +527,55 @@ RibCage build_ribcage(BodyModel& model, const TrunkGeometry& trunk, const Skelet
       b.cartilage_first = n_rib;
       b.sections = make_sections(mesh, trunk, st, n_around, kHalfDepth, kHalfHeight, kHalfDepth,
                                  side == 0 ? mirror_y(normal) : normal, n_rib);
+      // Costosternal joint: the cartilage's end section lies on the sternum's lateral face
+      // (it arrives at the face's edge on C, but square to its own axis, up to 4 mm off the
+      // face), where it is tied; the faces it lies on are the tie's main segments there.
+      if (k <= 7) {
+        std::vector<int> hit;
+        seat_nodes(mesh, b.sections.ring.back(), sternum_lateral, 8.0, &hit);
+        for (int f : hit) cage.joint_master.push_back(sternum_lateral[f]);
+      }
+      // Interchondral joint (8-10): the cartilage ends beside the cartilage above, its end
+      // section 1.5-6 mm below that one's lower border (the sections clear by 1.5 mm where
+      // they first come close). The tip is bent up to it: the end section is moved until its
+      // nearest node lies on the cartilage above, where that node is tied. The faces holding
+      // the above's own tied tip node are left out (a node carries ties or is tied, not both).
+      if (k >= 8 && k <= 10 && !built[side].empty()) {
+        const Built& above = built[side].back();
+        const auto& R = above.sections.ring;
+        std::vector<std::array<int, 4>> partner;
+        for (std::size_t i = static_cast<std::size_t>(above.cartilage_first); i + 1 < R.size(); ++i)
+          for (int m = 0; m < n_around; ++m) {
+            const std::array<int, 4> q{R[i][m], R[i][(m + 1) % n_around], R[i + 1][(m + 1) % n_around], R[i + 1][m]};
+            if (std::find(q.begin(), q.end(), above.tip) == q.end()) partner.push_back(q);
+          }
+        const std::vector<int>& end_ring = b.sections.ring.back();
+        FaceHit best;
+        int best_node = -1;
+        for (int n : end_ring) {
+          const FaceHit hit = closest_face(mesh, partner, mesh.nodes[n], 12.0);
+          if (hit.face >= 0 && (best_node < 0 || hit.distance < best.distance)) {
+            best = hit;
+            best_node = n;
+          }
+        }
+        if (best_node >= 0) {
+          const Vec3 shift = best.point - mesh.nodes[best_node];
+          for (int n : end_ring) mesh.nodes[n] += shift;
+          mesh.nodes[best_node] = best.point;
+          // The move has a radial part (the cartilage above lies deeper): the outer node, tied
+          // to the flesh, goes back out onto C.
+          const int outer = b.sections.outer.back();
+          if (outer != best_node) {
+            double u, theta, r;
+            trunk.locate(mesh.nodes[outer], u, theta, r);
+            mesh.nodes[outer] = trunk.on_cavity(u, theta, 0.0);
+          }
+          b.tip = best_node;
+          cage.cartilage_end_nodes.push_back(best_node);
+          cage.joint_master.push_back(partner[best.face]);
+        }
+      }
       const std::string head_body = fmt::format("rib_head_{}_{}", k, sn_);
       model.body(head_body, "thorax", fmt::format("{} rib {} head", sn_, k));
       const int head_part = model.part(head_body, fmt::format("{} rib {} head (rigid)", sn_, k), "thorax", sn_,
@@ -521,11 +623,18 @@ RibCage build_ribcage(BodyModel& model, const TrunkGeometry& trunk, const Skelet
       info.length = rib_len;
       for (int i = 0; i < n_st; ++i) {
         info.outer_nodes.push_back(b.sections.ring[i][0]);
-        if (i > 0) cage.tie_nodes.push_back(b.sections.ring[i][0]);
+        // Stations 0 and 1 belong to the rigid rib head, which a constraint tie cannot move.
+        // The whole section moves with its tied node (seat_cage), keeping its shape; but the
+        // end section of a cartilage 8-10, its tip on the cartilage above, keeps its place.
+        if (i > 1) {
+          cage.tie_nodes.push_back(b.sections.outer[i]);
+          const bool tip_end = k >= 8 && k <= 10 && i == n_st - 1;
+          cage.tie_groups.push_back(tip_end ? std::vector<int>{b.sections.outer[i]} : b.sections.ring[i]);
+        }
         info.half_breadth = std::max(info.half_breadth, std::abs(mesh.nodes[b.sections.ring[i][0]].y()));
       }
       info.end = mesh.nodes[b.sections.ring[n_rib][0]];
-      if (k <= 10)
+      if (k <= 7)
         for (int m = 0; m < n_around; ++m) cage.cartilage_end_nodes.push_back(last[m]);
       cage.ribs.push_back(info);
       built[side].push_back(std::move(b));

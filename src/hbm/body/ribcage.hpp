@@ -25,7 +25,13 @@ inline constexpr int kGapLevels = 240, kGapAngles = 360;
 
 struct RibCage {
   std::vector<int> tie_nodes;          // slave nodes of the tied contact (outer edge of ribs and cartilage)
-  std::vector<int> cartilage_end_nodes;  // cartilage ends tied to the sternum / the cartilage above
+  std::vector<std::vector<int>> tie_groups;  // [tie node]: the nodes that move with it onto the flesh (its section)
+  // Cartilage ends tied to their partner: the end sections of 1-7 (on the sternum's lateral
+  // face) and the tip node of 8-10 (on the cartilage above).
+  std::vector<int> cartilage_end_nodes;
+  // The segments those ends lie on (main segments of the tie besides the flesh); their nodes
+  // are main nodes and so are not tied to the flesh themselves.
+  std::vector<std::array<int, 4>> joint_master;
   // Coverage of the rib layer by rib-cage parts on a (level, angle) grid, 0..1, for the
   // viscera gap: [iu * kGapAngles + it], iu over [0, 1], it over [-pi, pi).
   std::vector<double> coverage;

@@ -19,8 +19,10 @@ void emit_cells(Mesh& mesh, const TubeMesh& tube, int flesh_part, const std::vec
     Vec3 c = Vec3::Zero();
     for (int n : tube.cells[index].hex) c += mesh.nodes[n];
     c /= 8.0;
+    const int layer = tube.cells[index].layer, last = tube.n_levels() - 2;
     for (const CapSpec& cs : caps)
-      if ((c - cs.centre).norm() < cs.radius) {
+      if ((c - cs.centre).norm() < cs.radius || (cs.whole_layer == CapLayer::First && layer == 0) ||
+          (cs.whole_layer == CapLayer::Last && layer == last)) {
         cap_of[index] = &cs;
         cap_cells.push_back(static_cast<int>(index));
         break;

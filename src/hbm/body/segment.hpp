@@ -20,10 +20,21 @@ struct BoneSpan {
   int part = -1;              // rigid shell part of the bone walls and end faces
 };
 
+// Which end layer of the tube a cap fills over its whole section.
+enum class CapLayer { None, First, Last };
+
 struct CapSpec {
   Vec3 centre = Vec3::Zero();
   double radius = 0.0;
   int part = -1;  // tetrahedral cap part
+  // Where two tubes meet at a joint plane with a cap on each side, both caps fill the whole
+  // section of the layer on the plane. Otherwise the two caps' footprints on the plane
+  // differ (the tubes are not conforming), and a cap node on the rim of its footprint lies
+  // behind the other tube's cap/flesh interface face rising from the plane: an initial
+  // penetration of about the footprint mismatch in caps_to_flesh and body_flesh. With
+  // whole-section layers only caps meet on the plane (no contact between caps) and the
+  // cap/flesh interfaces start one layer away from it.
+  CapLayer whole_layer = CapLayer::None;
 };
 
 struct SegmentSpec {

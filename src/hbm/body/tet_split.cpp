@@ -73,12 +73,12 @@ std::vector<std::array<int, 8>> conforming_kuhn(const Mesh& mesh, const TubeMesh
   for (std::size_t c = 0; c < items.size(); ++c)
     for (int v : items[c].var) users[v].push_back(static_cast<int>(c));
   // Change of the total penalty when the variables `vs` flip (each item counted once).
-  std::vector<int> stamp(items.size(), -1);
+  std::vector<int> stamp(items.size(), -1), touched;
   int epoch = 0;
   auto delta = [&](std::initializer_list<int> vs) {
     ++epoch;
     double before = 0.0;
-    std::vector<int> touched;
+    touched.clear();
     for (int v : vs)
       for (int c : users[v])
         if (stamp[c] != epoch) {

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "hbm/body/anthropometry.hpp"
+#include "hbm/body/rib_ties.hpp"
 #include "hbm/body/tet_split.hpp"
 
 namespace hbm::body {
@@ -31,6 +32,9 @@ bool inside_egg(const Frame& f, const Egg& egg, const Vec3& p) {
   const Vec3 q = p - f.origin;
   const double x = q.dot(f.e1), y = q.dot(f.e2);
   const double rho = std::hypot(x, y);
+  // Well inside or well outside: no angle needed.
+  if (rho <= egg.inner_bound() + 1e-9) return true;
+  if (rho > egg.outer_bound() + 1e-9) return false;
   return rho <= egg.radius(std::atan2(y, x)) + 1e-9;
 }
 
@@ -117,9 +121,11 @@ TrunkResult build_trunk(BodyModel& model, const TrunkGeometry& trunk, const RibC
         level.inner[j] = trunk.cavity_radius(u, th);
         floor[k][j] = level.inner[j] + kMinFlesh;
         for (const Polar& c : clavicle) {
+          const double du = (u - c.u) * trunk.spine_length();
+          if (std::abs(du) >= 4.0 * h) continue;  // d is at least |du|: most of the clavicle is far
           const double dth = std::remainder(th - c.theta, 2.0 * kPi);
           // A bump with a gentle flank (slope 0.5) so that the cells over it stay well shaped.
-          const double d = std::hypot((u - c.u) * trunk.spine_length(), dth * c.r);
+          const double d = std::hypot(du, dth * c.r);
           if (d < 4.0 * h)
             floor[k][j] = std::max(floor[k][j], c.r + cage.clavicle_radius + kClavicleCover - 0.5 * std::max(0.0, d - 0.5 * h));
         }
@@ -165,6 +171,7 @@ TrunkResult build_trunk(BodyModel& model, const TrunkGeometry& trunk, const RibC
     }
     for (int k = 0; k < K; ++k)
       for (const auto& q : result.torso.inner_wall(k)) result.cavity_wall.push_back(q);
+    seat_cage(mesh, cage, result.cavity_wall);  // the tied rib cage onto the flesh's faces
     for (int k = 0; k <= K; ++k)
       for (int j = 0; j < n; ++j)
         for (int i = 0; i <= fs.n_radial(); ++i) result.torso_flesh_nodes.push_back(result.torso.ring(k, j, i));

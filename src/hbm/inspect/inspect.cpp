@@ -374,6 +374,8 @@ InspectReport inspect_deck(const keyword::Deck& deck, const std::string& manifes
   r.joints["total"] = n_joints;
   r.joints["stiffness"] = v.n_joint_stiffness;
 
+  r.rigid_edges = rigid_shell_edges(v);
+
   // ---------------------------------------------------------------- masses
   std::vector<double> part_mass(v.parts.size(), 0.0);
   std::vector<Vec3> part_moment(v.parts.size(), Vec3::Zero());
@@ -642,6 +644,11 @@ nlohmann::json to_json(const InspectReport& r) {
                   {"tet_quality_min", r.tet_quality_min},
                   {"tet_quality_histogram", r.tet_quality_histogram},
                   {"inverted", r.inverted}};
+  nlohmann::json bones = nlohmann::json::array();
+  for (const RigidEdgeEntry& b : r.rigid_edges)
+    bones.push_back({{"part", b.part}, {"heading", b.heading}, {"shells", b.shells}, {"edge_median", b.median},
+                     {"edge_max", b.max}});
+  j["rigid_shell_edges"] = bones;
   j["initial_penetration_max"] = r.initial_penetration_max;
   j["tied_gap_max"] = r.tied_gap_max;
   nlohmann::json contacts = nlohmann::json::array();
@@ -667,6 +674,27 @@ nlohmann::json to_json(const InspectReport& r) {
   j["notes"] = r.notes;
   return j;
 }
+
+namespace {
+// Rigid shell parts: the coarsest part median and longest edge, then each part, three a line.
+std::string rigid_edges_text(const std::vector<RigidEdgeEntry>& parts) {
+  if (parts.empty()) return "";
+  const auto coarse = std::max_element(parts.begin(), parts.end(),
+                                       [](const auto& a, const auto& b) { return a.median < b.median; });
+  const auto longest =
+      std::max_element(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.max < b.max; });
+  std::string s = fmt::format("bones     {} rigid shell parts: largest median edge {:.2f} mm ({}), longest edge {:.2f} mm "
+                              "({}); per part median / max mm (shells)\n",
+                              parts.size(), coarse->median, coarse->heading, longest->max, longest->heading);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const RigidEdgeEntry& b = parts[i];
+    const std::string name = b.heading.substr(0, b.heading.find(" (rigid"));  // drop "(rigid shell)"
+    s += fmt::format("{}{:<30.30} {:5.2f} {:5.2f} ({:>5})", i % 3 == 0 ? "  " : "   ", name, b.median, b.max, b.shells);
+    if (i % 3 == 2 || i + 1 == parts.size()) s += "\n";
+  }
+  return s;
+}
+}  // namespace
 
 std::string to_text(const InspectReport& r) {
   std::string s;
@@ -710,7 +738,9 @@ std::string to_text(const InspectReport& r) {
   for (long n : r.hex_sj_histogram) s += fmt::format(" {}", n);
   s += "\n  tetrahedron quality histogram:";
   for (long n : r.tet_quality_histogram) s += fmt::format(" {}", n);
-  s += fmt::format("\ncontacts  initial penetration max {:.4f} mm; tied gap max {:.4f} mm\n", r.initial_penetration_max,
+  s += "\n";
+  s += rigid_edges_text(r.rigid_edges);
+  s += fmt::format("contacts  initial penetration max {:.4f} mm; tied gap max {:.4f} mm\n", r.initial_penetration_max,
                    r.tied_gap_max);
   for (const ContactEntry& c : r.contact_checks) {
     if (!c.checked) {

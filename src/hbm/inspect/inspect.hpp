@@ -17,7 +17,8 @@
 //             half the thickness to a master shell), and the solver's own view of it
 //             (solver_penetration.hpp); initial_penetration_max is the larger of the two;
 //             the tied contact's largest slave-to-surface distance instead; free edges in
-//             each contact's surfaces.
+//             each contact's surfaces;
+//   bones     median and largest edge of every rigid shell part (rigid_edges.hpp).
 
 #include <map>
 #include <string>
@@ -27,6 +28,7 @@
 
 #include "hbm/core/types.hpp"
 #include "hbm/io/keyword/deck.hpp"
+#include "hbm/inspect/rigid_edges.hpp"
 
 namespace hbm::inspect {
 
@@ -81,6 +83,7 @@ struct InspectReport {
   double tet_quality_min = 1.0;
   std::vector<long> tet_quality_histogram;
   long inverted = 0;
+  std::vector<RigidEdgeEntry> rigid_edges;  // per rigid shell part
   std::vector<ContactEntry> contact_checks;
   double initial_penetration_max = 0.0;
   double tied_gap_max = 0.0;

@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <optional>
 
 #include "output_test_support.hpp"
 
@@ -26,6 +28,21 @@ namespace {
 std::string ramp_hold(double t1, double t_end) {
   return fmt::format("*DEFINE_CURVE\n20\n0,0\n{},1\n{},1\n", t1, 10 * t_end);
 }
+
+// A deck compiled and run with all output into the test's fresh output folder; no model
+// (and no run) when it does not compile, which compile_deck reports as a test failure.
+struct OutputRun {
+  std::optional<model::Model> model;
+  std::filesystem::path dir;
+};
+OutputRun compile_and_run(const std::string& deck) {
+  OutputRun run{test::compile_deck(deck), test::fresh_output_directory()};
+  if (run.model) test::run_with_output(*run.model, run.dir);
+  return run;
+}
+
+// elout.csv's columns of the stress tensor's components (i, j).
+const char* const kStressColumns[3][3] = {{"sxx", "sxy", "szx"}, {"sxy", "syy", "syz"}, {"szx", "syz", "szz"}};
 
 TEST(Deforc, SpringHeldStretchedReportsKTimesD) {
   const double k = 3.0, d = 0.5;
@@ -39,11 +56,9 @@ TEST(Deforc, SpringHeldStretchedReportsKTimesD) {
                            "*DATABASE_CROSS_SECTION_PLANE\n0,5,0,0,15,0,0\n0,0,0,0,0\n" +
                            test::one_real("DATABASE_SECFORC", 0.05) + test::one_real("CONTROL_TERMINATION", 2.0) +
                            "*END\n";
-  auto m = test::compile_deck(deck);
-  ASSERT_TRUE(m);
-  const auto dir = test::fresh_output_directory();
-  test::run_with_output(*m, dir);
-  const test::Csv csv = test::read_csv(dir / "deforc.csv");
+  const OutputRun run = compile_and_run(deck);
+  ASSERT_TRUE(run.model);
+  const test::Csv csv = test::read_csv(run.dir / "deforc.csv");
   ASSERT_GE(csv.rows.size(), 40u);
   for (std::size_t r = 0; r < csv.rows.size(); ++r) {
     EXPECT_EQ(csv.at(r, "element"), 7.0);
@@ -55,10 +70,10 @@ TEST(Deforc, SpringHeldStretchedReportsKTimesD) {
   EXPECT_NEAR(csv.at(last, "force"), k * d, 1e-9 * k * d);
   EXPECT_NEAR(csv.at(last, "elongation"), d, 1e-9);
   EXPECT_EQ(csv.at(last, "fy"), 0.0);
-  const test::Csv sec = test::read_csv(dir / "secforc.csv");
+  const test::Csv sec = test::read_csv(run.dir / "secforc.csv");
   EXPECT_NEAR(sec.at(sec.rows.size() - 1, "fx"), k * d, 1e-9 * k * d) << "section through the spring";
   RecordProperty("deforc_force_over_kd", fmt::format("{:.12g}", csv.at(last, "force") / (k * d)));
-  const std::string ascii = test::read_text(dir / "deforc");
+  const std::string ascii = test::read_text(run.dir / "deforc");
   EXPECT_EQ(test::count_of(ascii, "spring/damper number"), static_cast<int>(csv.rows.size()));
   EXPECT_NE(ascii.find("resultant force"), std::string::npos);
 }
@@ -75,11 +90,9 @@ TEST(Elout, BeamHeldStretchedReportsAxialForce) {
       // A plane through the beam: secforc sees the same axial force and no moment.
       "*DATABASE_CROSS_SECTION_PLANE\n0,50,0,0,60,0,0\n0,0,0,0,0\n" + test::one_real("DATABASE_SECFORC", 0.02) +
       test::one_real("CONTROL_TERMINATION", 1.0) + "*END\n";
-  auto m = test::compile_deck(deck);
-  ASSERT_TRUE(m);
-  const auto dir = test::fresh_output_directory();
-  test::run_with_output(*m, dir);
-  const test::Csv csv = test::read_csv(dir / "elout.csv");
+  const OutputRun run = compile_and_run(deck);
+  ASSERT_TRUE(run.model);
+  const test::Csv csv = test::read_csv(run.dir / "elout.csv");
   ASSERT_GE(csv.rows.size(), 20u);
   const std::size_t last = csv.rows.size() - 1;
   EXPECT_EQ(csv.at(last, "element"), 3.0);
@@ -90,11 +103,11 @@ TEST(Elout, BeamHeldStretchedReportsAxialForce) {
   EXPECT_NEAR(csv.at(last, "axial") / expected, 1.0, 2e-4);
   EXPECT_NEAR(csv.at(last, "shear_s"), 0.0, 1e-9 * expected);
   EXPECT_NEAR(csv.at(last, "moment_s1"), 0.0, 1e-9 * expected * L);
-  const test::Csv sec = test::read_csv(dir / "secforc.csv");
+  const test::Csv sec = test::read_csv(run.dir / "secforc.csv");
   EXPECT_NEAR(sec.at(sec.rows.size() - 1, "fx") / expected, 1.0, 2e-4) << "section through the beam";
   EXPECT_NEAR(sec.at(sec.rows.size() - 1, "mz"), 0.0, 1e-6 * expected * L);
   RecordProperty("elout_axial_over_EAd_L", fmt::format("{:.9g}", csv.at(last, "axial") / expected));
-  EXPECT_NE(test::read_text(dir / "elout").find("beam/truss # =        3"), std::string::npos);
+  EXPECT_NE(test::read_text(run.dir / "elout").find("beam/truss # =        3"), std::string::npos);
 }
 
 // One Belytschko-Tsay shell (10 x 5, NIP 3) held in uniaxial stress along x: u_x = eps x,
@@ -110,11 +123,9 @@ TEST(Elout, ShellHeldInUniaxialStressReportsEEps) {
                   10 * eps, -5 * nu * eps) +
       ramp_hold(0.05, 0.1) + "*DATABASE_HISTORY_SHELL\n9\n" + test::one_real("DATABASE_ELOUT", 0.01) +
       test::one_real("CONTROL_TERMINATION", 0.1) + "*END\n";
-  auto m = test::compile_deck(deck);
-  ASSERT_TRUE(m);
-  const auto dir = test::fresh_output_directory();
-  test::run_with_output(*m, dir);
-  const test::Csv csv = test::read_csv(dir / "elout.csv");
+  const OutputRun run = compile_and_run(deck);
+  ASSERT_TRUE(run.model);
+  const test::Csv csv = test::read_csv(run.dir / "elout.csv");
   ASSERT_GE(csv.rows.size(), 3u * 10u);
   ASSERT_EQ(csv.rows.size() % 3, 0u) << "three points per state";
   for (std::size_t r = csv.rows.size() - 3; r < csv.rows.size(); ++r) {
@@ -126,7 +137,7 @@ TEST(Elout, ShellHeldInUniaxialStressReportsEEps) {
     EXPECT_NEAR(csv.at(r, "sxy"), 0.0, 1e-3 * E * eps);
   }
   RecordProperty("elout_shell_sxx_over_Eeps", fmt::format("{:.9g}", csv.at(csv.rows.size() - 1, "sxx") / (E * eps)));
-  EXPECT_NE(test::read_text(dir / "elout").find("e l e m e n t   s t r e s s"), std::string::npos);
+  EXPECT_NE(test::read_text(run.dir / "elout").find("e l e m e n t   s t r e s s"), std::string::npos);
 }
 
 // A quad (nodes 1-4, plate coordinates (0,0) (10,0) (10,10) (0,10)) and a triangle (2, 5,
@@ -160,28 +171,25 @@ TEST(Elout, InclinedShellsInUniaxialStressReportTheGlobalTensor) {
                            ramp_hold(0.05, 0.1) + "*DATABASE_HISTORY_SHELL\n9,10\n" +
                            test::one_real("DATABASE_ELOUT", 0.01) + test::one_real("CONTROL_TERMINATION", 0.1) +
                            "*END\n";
-  auto m = test::compile_deck(deck);
-  ASSERT_TRUE(m);
-  const auto dir = test::fresh_output_directory();
-  test::run_with_output(*m, dir);
-  const test::Csv csv = test::read_csv(dir / "elout.csv");
+  const OutputRun run = compile_and_run(deck);
+  ASSERT_TRUE(run.model);
+  const test::Csv csv = test::read_csv(run.dir / "elout.csv");
   ASSERT_EQ(csv.rows.size() % 6, 0u) << "two elements of three points per state";
   ASSERT_GE(csv.rows.size(), 6u * 10u);
   const Mat3 expected = E * eps * d * d.transpose();
-  const char* names[3][3] = {{"sxx", "sxy", "szx"}, {"sxy", "syy", "syz"}, {"szx", "syz", "szz"}};
   double worst = 0.0;
   for (std::size_t r = csv.rows.size() - 6; r < csv.rows.size(); ++r) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         // 1e-3 E eps: the stress is built on the deformed geometry (strain 1e-4).
-        EXPECT_NEAR(csv.at(r, names[i][j]), expected(i, j), 1e-3 * E * eps)
-            << "element " << csv.at(r, "element") << " ipt " << csv.at(r, "ipt") << " " << names[i][j];
-        worst = std::max(worst, std::abs(csv.at(r, names[i][j]) - expected(i, j)) / (E * eps));
+        EXPECT_NEAR(csv.at(r, kStressColumns[i][j]), expected(i, j), 1e-3 * E * eps)
+            << "element " << csv.at(r, "element") << " ipt " << csv.at(r, "ipt") << " " << kStressColumns[i][j];
+        worst = std::max(worst, std::abs(csv.at(r, kStressColumns[i][j]) - expected(i, j)) / (E * eps));
       }
   }
   RecordProperty("elout_inclined_shell_max_error_over_Eeps", fmt::format("{:.3g}", worst));
   // The ASCII line of the triangle's first point carries the same sig-zz (column 4).
-  const std::string text = test::read_text(dir / "elout");
+  const std::string text = test::read_text(run.dir / "elout");
   const std::size_t at = text.rfind("\n       10        1     1 ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_NEAR(std::stod(text.substr(at + 1 + 25 + 2 * 12, 12)), expected(2, 2), 1e-3 * E * eps);
@@ -212,15 +220,12 @@ TEST(Elout, SolidHistoriesReportTheStressOfAUniformStrain) {
                            "*DATABASE_HISTORY_SOLID\n1\n*SET_SOLID\n5\n11\n*DATABASE_HISTORY_SOLID_SET\n5\n" +
                            test::one_real("DATABASE_ELOUT", 0.5) + test::one_real("CONTROL_TERMINATION", 3.0) +
                            "*END\n";
-  auto m = test::compile_deck(deck);
-  ASSERT_TRUE(m);
-  ASSERT_EQ(m->structural_output.history_solids.size(), 2u);
-  const auto dir = test::fresh_output_directory();
-  test::run_with_output(*m, dir);
-  const test::Csv csv = test::read_csv(dir / "elout.csv");
+  const OutputRun run = compile_and_run(deck);
+  ASSERT_TRUE(run.model);
+  ASSERT_EQ(run.model->structural_output.history_solids.size(), 2u);
+  const test::Csv csv = test::read_csv(run.dir / "elout.csv");
   ASSERT_EQ(csv.rows.size(), 7u * 2u) << "t = 0, 0.5, ..., 3: 7 states x 2 solids";
   const Mat3 expected = lambda * eps.trace() * Mat3::Identity() + 2 * mu * eps;
-  const char* names[3][3] = {{"sxx", "sxy", "szx"}, {"sxy", "syy", "syz"}, {"szx", "syz", "szz"}};
   const double scale = expected.cwiseAbs().maxCoeff();
   double worst = 0.0;
   for (std::size_t r = csv.rows.size() - 2; r < csv.rows.size(); ++r) {
@@ -230,13 +235,13 @@ TEST(Elout, SolidHistoriesReportTheStressOfAUniformStrain) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         // 1e-3: the stress is built on the deformed geometry (strains 1e-4).
-        EXPECT_NEAR(csv.at(r, names[i][j]), expected(i, j), 1e-3 * scale)
-            << "element " << csv.at(r, "element") << " " << names[i][j];
-        worst = std::max(worst, std::abs(csv.at(r, names[i][j]) - expected(i, j)) / scale);
+        EXPECT_NEAR(csv.at(r, kStressColumns[i][j]), expected(i, j), 1e-3 * scale)
+            << "element " << csv.at(r, "element") << " " << kStressColumns[i][j];
+        worst = std::max(worst, std::abs(csv.at(r, kStressColumns[i][j]) - expected(i, j)) / scale);
       }
   }
   RecordProperty("elout_solid_max_error_over_max_stress", fmt::format("{:.3g}", worst));
-  const std::string text = test::read_text(dir / "elout");
+  const std::string text = test::read_text(run.dir / "elout");
   const std::size_t at = text.rfind("\n       11        2     1 ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_NEAR(std::stod(text.substr(at + 1 + 25 + 3 * 12, 12)), expected(0, 1), 1e-3 * scale);  // sig-xy
@@ -276,14 +281,12 @@ TEST(Secforc, SolidBarAxialForceAndMomentAboutTheCentre) {
                            "*DATABASE_CROSS_SECTION_SET_ID\n        12set\n5,6,0,0,0,0\n" +
                            test::one_real("DATABASE_SECFORC", 0.1) + test::kHalfStep +
                            test::one_real("CONTROL_TERMINATION", 3.0) + "*END\n";
-  auto m = test::compile_deck(deck);
-  ASSERT_TRUE(m);
-  ASSERT_EQ(m->structural_output.cross_sections.size(), 2u);
-  EXPECT_EQ(m->structural_output.cross_sections[0].solids.size(), 4u);
-  EXPECT_EQ(m->structural_output.cross_sections[1].solids.size(), 4u);
-  const auto dir = test::fresh_output_directory();
-  test::run_with_output(*m, dir);
-  const test::Csv all = test::read_csv(dir / "secforc.csv");
+  const OutputRun run = compile_and_run(deck);
+  ASSERT_TRUE(run.model);
+  ASSERT_EQ(run.model->structural_output.cross_sections.size(), 2u);
+  EXPECT_EQ(run.model->structural_output.cross_sections[0].solids.size(), 4u);
+  EXPECT_EQ(run.model->structural_output.cross_sections[1].solids.size(), 4u);
+  const test::Csv all = test::read_csv(run.dir / "secforc.csv");
   const test::Csv csv = all.where("section", 11), set = all.where("section", 12);
   ASSERT_GE(csv.rows.size(), 30u);
   ASSERT_EQ(set.rows.size(), csv.rows.size());
@@ -312,7 +315,7 @@ TEST(Secforc, SolidBarAxialForceAndMomentAboutTheCentre) {
   EXPECT_NEAR(set.at(last, "cx"), 2.0 + 2.0 * eps0, 1e-9);
   RecordProperty("secforc_fx_ratio", fmt::format("{:.9g}", csv.at(last, "fx") / force));
   RecordProperty("secforc_mz_ratio", fmt::format("{:.9g}", csv.at(last, "mz") / moment));
-  const std::string ascii = test::read_text(dir / "secforc");
+  const std::string ascii = test::read_text(run.dir / "secforc");
   EXPECT_NE(ascii.find("bar middle"), std::string::npos) << "legend";
   EXPECT_EQ(test::count_of(ascii, "section number"), static_cast<int>(all.rows.size()));
 }
@@ -330,11 +333,9 @@ TEST(Sbtout, BeltForceFollowsTheMaterialCurveAndRetractorItsPayoutCurve) {
       // A plane through the belt: secforc carries its tension.
       "*DATABASE_CROSS_SECTION_PLANE\n0,50,0,0,60,0,0\n0,0,0,0,0\n" + test::one_real("DATABASE_SECFORC", 0.1) +
       test::one_real("CONTROL_TERMINATION", 40.0) + "*END\n";
-  auto m = test::compile_deck(deck);
-  ASSERT_TRUE(m);
-  const auto dir = test::fresh_output_directory();
-  test::run_with_output(*m, dir);
-  const test::Csv csv = test::read_csv(dir / "sbtout.csv");
+  const OutputRun run = compile_and_run(deck);
+  ASSERT_TRUE(run.model);
+  const test::Csv csv = test::read_csv(run.dir / "sbtout.csv");
   const test::Csv belt = csv.where("type", 0), retractor = csv.where("type", 1);
   ASSERT_GE(belt.rows.size(), 100u);
   ASSERT_EQ(retractor.rows.size(), belt.rows.size());
@@ -368,11 +369,11 @@ TEST(Sbtout, BeltForceFollowsTheMaterialCurveAndRetractorItsPayoutCurve) {
   }
   EXPECT_LT(worst_belt, 1e-6) << "belt force vs the webbing curve at the reported strain";
   // A plane through the belt: secforc carries the belt tension (same rows, same states).
-  const test::Csv sec = test::read_csv(dir / "secforc.csv");
+  const test::Csv sec = test::read_csv(run.dir / "secforc.csv");
   ASSERT_EQ(sec.rows.size(), belt.rows.size());
   for (std::size_t r = 0; r < sec.rows.size(); ++r) EXPECT_NEAR(sec.at(r, "fx"), belt.at(r, "force"), 1e-6);
   RecordProperty("sbtout_retractor_error", fmt::format("{:.3g}", worst_retractor));
-  const std::string ascii = test::read_text(dir / "sbtout");
+  const std::string ascii = test::read_text(run.dir / "sbtout");
   EXPECT_EQ(test::count_of(ascii, "retractor number"), static_cast<int>(retractor.rows.size()));
 }
 

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "hbm/body/anthropometry.hpp"
 
@@ -72,14 +73,30 @@ std::vector<std::pair<double, double>> bilinear_moment(double neg_deg, double po
   return {{-4.0 * n, -4.0}, {-n, -1.0}, {0.0, 0.0}, {p, 1.0}, {4.0 * p, 4.0}};
 }
 
+// Passive stiffness of a knee or an ankle about its flexion axis (local x): the moment
+// curve, 0.5 N m s/rad damping (E) and stops at `stop_neg`, `stop_pos` (deg from the
+// initial angle) of stiffness 100.
+JointStiffness flexion_stiffness(std::vector<std::pair<double, double>> moment, double stop_neg, double stop_pos,
+                                 std::string source) {
+  JointStiffness st;
+  st.moment[0] = std::move(moment);
+  st.damping[0] = 500.0;
+  st.stop_neg[0] = stop_neg;
+  st.stop_pos[0] = stop_pos;
+  st.stop_stiffness = 100.0;
+  st.source = std::move(source);
+  return st;
+}
+
 }  // namespace
 
 void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trunk, const LimbSet& limbs,
                   const RibCage& cage, const Bones& bones) {
-  auto add_joint = [&](Joint j, const Vec3& axis_for_revolute) {
-    const bool rev = j.type == JointType::Revolute;
-    if (rev) {
-      const Vec3 a = axis_for_revolute.normalized();
+  // Adds the joint and its nodes on the two bodies: a revolute joint turns about its
+  // frame's x axis, through node pairs 15 mm either side of the centre.
+  auto add_joint = [&](Joint j) {
+    if (j.type == JointType::Revolute) {
+      const Vec3 a = j.frame.col(0);
       j.nodes[0] = model.body_node(j.parent, j.centre - 15.0 * a);
       j.nodes[1] = model.body_node(j.child, j.centre - 15.0 * a);
       j.nodes[2] = model.body_node(j.parent, j.centre + 15.0 * a);
@@ -103,6 +120,7 @@ void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trun
   const Vec3 torso_line = s.c7t1 - s.h_point;
   for (int side = 0; side < 2; ++side) {
     const std::string sn = side_name(side);
+    auto of_side = [&](const char* body) { return fmt::format("{}_{}", body, sn); };
     const Vec3 thigh = s.knee[side] - s.hip[side], shank = s.ankle[side] - s.knee[side];
     const Vec3 arm = s.elbow[side] - s.gh[side], fore = s.wrist[side] - s.elbow[side];
     const double knee_flexion = angle_deg(thigh, shank);
@@ -118,132 +136,103 @@ void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trun
     const Vec3 elbow_axis = s.elbow_axis[side].dot(plus_y) < 0 ? s.elbow_axis[side] : Vec3(-s.elbow_axis[side]);
     const Vec3 wrist_axis = s.wrist_axis[side].dot(plus_y) < 0 ? s.wrist_axis[side] : Vec3(-s.wrist_axis[side]);
 
-    {  // gleno-humeral
-      Joint j;
-      j.name = fmt::format("shoulder_{}", sn);
-      j.anatomical = fmt::format("{} gleno-humeral", sn);
-      j.parent = fmt::format("scapula_{}", sn);
-      j.child = fmt::format("humerus_{}", sn);
-      j.centre = s.gh[side];
-      j.frame = frame_from(-plus_y, up);
-      j.positioning = true;
-      j.axis_names = {"flexion(+)/extension", "abduction/adduction", "internal/external rotation"};
-      j.rom_min = {-60, -180, -90};
-      j.rom_max = {180, 0, 90};
-      j.posture = {shoulder_flexion, 0, 0};
-      j.rom_source = "S: 38 CFR 4.71a plate I (extension U)";
-      add_joint(j, {});
-    }
-    {  // elbow
-      Joint j;
-      j.name = fmt::format("elbow_{}", sn);
-      j.anatomical = fmt::format("{} humero-ulnar", sn);
-      j.type = JointType::Revolute;
-      j.parent = fmt::format("humerus_{}", sn);
-      j.child = fmt::format("radius_ulna_{}", sn);
-      j.centre = s.elbow[side];
-      j.frame = frame_from(elbow_axis, arm);
-      j.positioning = true;
-      j.axis_names = {"flexion(+)", "", ""};
-      j.rom_min = {0, 0, 0};
-      j.rom_max = {145, 0, 0};
-      j.posture = {elbow_flexion, 0, 0};
-      j.rom_source = "S: 38 CFR 4.71a plate I";
-      add_joint(j, elbow_axis);
-    }
-    {  // wrist
-      Joint j;
-      j.name = fmt::format("wrist_{}", sn);
-      j.anatomical = fmt::format("{} radio-carpal", sn);
-      j.type = JointType::Revolute;
-      j.parent = fmt::format("radius_ulna_{}", sn);
-      j.child = fmt::format("hand_{}", sn);
-      j.centre = s.wrist[side];
-      j.frame = frame_from(wrist_axis, fore);
-      j.positioning = true;
-      j.axis_names = {"palmar flexion(+)/dorsiflexion", "", ""};
-      j.rom_min = {-70, 0, 0};
-      j.rom_max = {80, 0, 0};
-      j.rom_source = "S: 38 CFR 4.71a plate I";
-      add_joint(j, wrist_axis);
-    }
-    {  // hip
-      Joint j;
-      j.name = fmt::format("hip_{}", sn);
-      j.anatomical = fmt::format("{} acetabulo-femoral", sn);
-      j.parent = "pelvis";
-      j.child = fmt::format("femur_{}_proximal", sn);
-      j.centre = s.hip[side];
-      j.frame = frame_from(-plus_y, up);
-      j.positioning = true;
-      j.axis_names = {"flexion(+)/extension", "abduction/adduction", "external/internal rotation"};
-      j.rom_min = {-30, -25, -40};
-      j.rom_max = {125, 45, 60};
-      j.posture = {hip_flexion, 0, 0};
-      j.rom_source = "S: 38 CFR 4.71a plate II";
-      add_joint(j, {});
-    }
-    {  // knee: Riener-Edrich with the ankle neutral and the hip at its seated flexion.
-      Joint j;
-      j.name = fmt::format("knee_{}", sn);
-      j.anatomical = fmt::format("{} tibio-femoral", sn);
-      j.type = JointType::Revolute;
-      j.parent = fmt::format("femur_{}_distal", sn);
-      j.child = fmt::format("tibia_{}_proximal", sn);
-      j.centre = s.knee[side];
-      j.frame = frame_from(knee_axis, thigh);
-      j.positioning = true;
-      j.has_stiffness = true;
-      JointStiffness& st = j.stiffness;
-      st.moment[0] = passive_moment_curve(knee_flexion, 0.0, 140.0,
-                                          [&](double k) { return riener_knee(0.0, k, hip_flexion); });
-      st.damping[0] = 500.0;  // 0.5 N m s/rad (E)
-      st.stop_neg[0] = -knee_flexion;
-      st.stop_pos[0] = 140.0 - knee_flexion;
-      st.stop_stiffness = 100.0;
-      st.source = fmt::format("S: Riener & Edrich 1999 knee law at hip {:.1f} deg, ankle 0 (C); stops 38 CFR (S)",
-                              hip_flexion);
-      j.axis_names = {"flexion(+)", "", ""};
-      j.rom_min = {0, 0, 0};
-      j.rom_max = {140, 0, 0};
-      j.posture = {knee_flexion, 0, 0};
-      j.rom_source = "S: 38 CFR 4.71a plate II";
-      add_joint(j, knee_axis);
-    }
-    {  // ankle: Riener-Edrich with the knee at its seated flexion.
-      Joint j;
-      j.name = fmt::format("ankle_{}", sn);
-      j.anatomical = fmt::format("{} talo-crural", sn);
-      j.type = JointType::Revolute;
-      j.parent = fmt::format("tibia_{}_distal", sn);
-      j.child = fmt::format("foot_{}", sn);
-      j.centre = s.ankle[side];
-      j.frame = frame_from(ankle_axis, shank);
-      j.positioning = true;
-      j.has_stiffness = true;
-      JointStiffness& st = j.stiffness;
-      // The foot is built at a neutral ankle (skeleton.cpp: sole perpendicular to the shank).
-      st.moment[0] = passive_moment_curve(0.0, -20.0, 45.0, [&](double a) { return riener_ankle(a, knee_flexion); });
-      st.damping[0] = 500.0;
-      st.stop_neg[0] = -20.0;
-      st.stop_pos[0] = 45.0;
-      st.stop_stiffness = 100.0;
-      st.source = fmt::format("S: Riener & Edrich 1999 ankle law at knee {:.1f} deg (C); stops 38 CFR (S)", knee_flexion);
-      j.axis_names = {"plantarflexion(+)/dorsiflexion", "", ""};
-      j.rom_min = {-20, 0, 0};
-      j.rom_max = {45, 0, 0};
-      j.rom_source = "S: 38 CFR 4.71a plate II";
-      add_joint(j, ankle_axis);
-    }
-    {  // acromio-clavicular
-      Joint j;
-      j.name = fmt::format("acromioclavicular_{}", sn);
-      j.anatomical = fmt::format("{} acromio-clavicular", sn);
-      j.parent = fmt::format("clavicle_{}", sn);
-      j.child = fmt::format("scapula_{}", sn);
-      j.centre = cage.clavicle_lateral[side];
-      add_joint(j, {});
-    }
+    // The limb joints of the positioning tree, proximal to distal: the range of motion (deg
+    // from anatomical neutral) and the seated posture about the local axes.
+    const Joint limb_joints[] = {
+        {.name = of_side("shoulder"),
+         .anatomical = sn + " gleno-humeral",
+         .parent = of_side("scapula"),
+         .child = of_side("humerus"),
+         .centre = s.gh[side],
+         .frame = frame_from(-plus_y, up),
+         .positioning = true,
+         .rom_min = {-60, -180, -90},
+         .rom_max = {180, 0, 90},
+         .posture = {shoulder_flexion, 0, 0},
+         .axis_names = {"flexion(+)/extension", "abduction/adduction", "internal/external rotation"},
+         .rom_source = "S: 38 CFR 4.71a plate I (extension U)"},
+        {.name = of_side("elbow"),
+         .anatomical = sn + " humero-ulnar",
+         .type = JointType::Revolute,
+         .parent = of_side("humerus"),
+         .child = of_side("radius_ulna"),
+         .centre = s.elbow[side],
+         .frame = frame_from(elbow_axis, arm),
+         .positioning = true,
+         .rom_max = {145, 0, 0},
+         .posture = {elbow_flexion, 0, 0},
+         .axis_names = {"flexion(+)", "", ""},
+         .rom_source = "S: 38 CFR 4.71a plate I"},
+        {.name = of_side("wrist"),
+         .anatomical = sn + " radio-carpal",
+         .type = JointType::Revolute,
+         .parent = of_side("radius_ulna"),
+         .child = of_side("hand"),
+         .centre = s.wrist[side],
+         .frame = frame_from(wrist_axis, fore),
+         .positioning = true,
+         .rom_min = {-70, 0, 0},
+         .rom_max = {80, 0, 0},
+         .axis_names = {"palmar flexion(+)/dorsiflexion", "", ""},
+         .rom_source = "S: 38 CFR 4.71a plate I"},
+        {.name = of_side("hip"),
+         .anatomical = sn + " acetabulo-femoral",
+         .parent = "pelvis",
+         .child = fmt::format("femur_{}_proximal", sn),
+         .centre = s.hip[side],
+         .frame = frame_from(-plus_y, up),
+         .positioning = true,
+         .rom_min = {-30, -25, -40},
+         .rom_max = {125, 45, 60},
+         .posture = {hip_flexion, 0, 0},
+         .axis_names = {"flexion(+)/extension", "abduction/adduction", "external/internal rotation"},
+         .rom_source = "S: 38 CFR 4.71a plate II"},
+        // Knee: Riener-Edrich with the ankle neutral and the hip at its seated flexion.
+        {.name = of_side("knee"),
+         .anatomical = sn + " tibio-femoral",
+         .type = JointType::Revolute,
+         .parent = fmt::format("femur_{}_distal", sn),
+         .child = fmt::format("tibia_{}_proximal", sn),
+         .centre = s.knee[side],
+         .frame = frame_from(knee_axis, thigh),
+         .positioning = true,
+         .has_stiffness = true,
+         .stiffness = flexion_stiffness(
+             passive_moment_curve(knee_flexion, 0.0, 140.0, [&](double k) { return riener_knee(0.0, k, hip_flexion); }),
+             -knee_flexion, 140.0 - knee_flexion,
+             fmt::format("S: Riener & Edrich 1999 knee law at hip {:.1f} deg, ankle 0 (C); stops 38 CFR (S)",
+                         hip_flexion)),
+         .rom_max = {140, 0, 0},
+         .posture = {knee_flexion, 0, 0},
+         .axis_names = {"flexion(+)", "", ""},
+         .rom_source = "S: 38 CFR 4.71a plate II"},
+        // Ankle: Riener-Edrich with the knee at its seated flexion. The foot is built at a
+        // neutral ankle (skeleton.cpp: sole perpendicular to the shank).
+        {.name = of_side("ankle"),
+         .anatomical = sn + " talo-crural",
+         .type = JointType::Revolute,
+         .parent = fmt::format("tibia_{}_distal", sn),
+         .child = of_side("foot"),
+         .centre = s.ankle[side],
+         .frame = frame_from(ankle_axis, shank),
+         .positioning = true,
+         .has_stiffness = true,
+         .stiffness = flexion_stiffness(
+             passive_moment_curve(0.0, -20.0, 45.0, [&](double a) { return riener_ankle(a, knee_flexion); }),
+             -20.0, 45.0,
+             fmt::format("S: Riener & Edrich 1999 ankle law at knee {:.1f} deg (C); stops 38 CFR (S)",
+                         knee_flexion)),
+         .rom_min = {-20, 0, 0},
+         .rom_max = {45, 0, 0},
+         .axis_names = {"plantarflexion(+)/dorsiflexion", "", ""},
+         .rom_source = "S: 38 CFR 4.71a plate II"},
+    };
+    for (const Joint& j : limb_joints) add_joint(j);
+    add_joint({.name = of_side("acromioclavicular"),
+               .anatomical = sn + " acromio-clavicular",
+               .parent = of_side("clavicle"),
+               .child = of_side("scapula"),
+               .centre = cage.clavicle_lateral[side]});
     // Load cells: a zero-length stiff discrete beam across the femur and tibia cuts, local r
     // along the bone (its axial force is the load-cell reading).
     auto load_cell = [&](const std::string& bone, const LimbEnvelope& env, double t_cut) {
@@ -305,7 +294,7 @@ void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trun
     j.parent = fmt::format("T{}", rib.number);
     j.child = rib.head_body;
     j.centre = rib.head_joint;
-    add_joint(j, {});
+    add_joint(j);
   }
 
   // Thoracic spine: spherical joints with the VIVA+ rotation curves (S): about the lateral
@@ -332,7 +321,7 @@ void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trun
     st.moment[2] = {{-1.5708, -220.6}, {0.0, 0.0}, {1.5708, 233.8}};
     st.damping = {200.0, 200.0, 200.0};
     st.source = "S: VIVA+ TSpine-Intervertebral curves 402004-402006 (axis assignment E); damping E";
-    add_joint(j, {});
+    add_joint(j);
   }
 
   // C7/T1: spherical, stiffness from the Panjabi C6-C7 row (E: adjacent level); the neck's
@@ -361,7 +350,7 @@ void build_joints(BodyModel& model, const Skeleton& s, const TrunkGeometry& trun
     j.rom_min = {-45, -45, -80};
     j.rom_max = {45, 45, 80};
     j.rom_source = "U: 38 CFR 4.71a general rating formula (whole cervical spine); use small changes only";
-    add_joint(j, {});
+    add_joint(j);
   }
 
   // Neck: C0/C1 ... C6/C7, three springs and three dampers per direction pair.

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 namespace hbm::body {
 
 namespace {
@@ -45,6 +47,30 @@ Plane plane(const Vec3& point, const Vec3& normal) { return {point, normal.norma
 void clip_between(LimbEnvelope& env, const Plane& start, const Plane& end) {
   env.clips.push_back({start.point, -start.normal});
   env.clips.push_back(end);
+}
+
+// The spec of a limb segment between two joint planes, as every segment starts it: the
+// envelope clipped to the planes, meshed over its whole length, and the bone's half-axes.
+// The caller adds the bones, caps, flesh part and any further clip planes.
+SegmentSpec segment_between(LimbEnvelope envelope, const Plane& start, const Plane& end, double bone_rx,
+                            double bone_ry) {
+  clip_between(envelope, start, end);
+  SegmentSpec spec;
+  spec.name = envelope.name;
+  spec.t_end = envelope.length;
+  spec.envelope = std::move(envelope);
+  spec.start = start;
+  spec.end = end;
+  spec.bone_rx = bone_rx;
+  spec.bone_ry = bone_ry;
+  return spec;
+}
+
+// Meshes a limb segment and keeps its envelope, which the trunk keeps out of.
+SegmentResult mesh_segment(BodyModel& model, const SegmentSpec& spec, LimbSet& set) {
+  SegmentResult result = build_segment(model, spec);
+  set.envelopes.push_back(spec.envelope);
+  return result;
 }
 
 }  // namespace
@@ -108,8 +134,16 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
                         fmt::format("{} {} joint cap on the {}", sn, joint, segment), region, sn, "joint_foam",
                         "solid_tet", Family::Solid);
     };
-    const double h = model.h;
-    (void)h;
+    // A long bone cut at mid-length for a load cell (joints.cpp): a proximal and a distal
+    // rigid part, their spans from `gap0` past the start to `gap1` before the end.
+    auto bone_with_load_cell = [&](const std::string& stem, const std::string& anatomy, const std::string& region,
+                                   double length, double gap0, double gap1) {
+      const int proximal = bone(fmt::format("{}_{}_proximal", stem, sn),
+                                fmt::format("{} {}, proximal of the load cell", sn, anatomy), region);
+      const int distal = bone(fmt::format("{}_{}_distal", stem, sn),
+                              fmt::format("{} {}, distal of the load cell", sn, anatomy), region);
+      return std::vector<BoneSpan>{{gap0, 0.5 * length, proximal}, {0.5 * length + 1e-3, length - gap1, distal}};
+    };
 
     // ---------------------------------------------------------------- upper arm
     {
@@ -119,24 +153,14 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
                                         {0.5, 47, 49, 44, 40},
                                         {0.85, 40, 41, 39, 38},
                                         {1.0, 38, 40, 38, 36}});
-      clip_between(env, shoulder, elbow);
-      const std::string humerus = fmt::format("humerus_{}", sn);
-      const int bone_part = bone(humerus, fmt::format("{} humerus", sn), "upper_arm");
-      SegmentSpec spec;
-      spec.name = env.name;
-      spec.envelope = env;
-      spec.start = shoulder;
-      spec.end = elbow;
-      spec.t_start = 0.0;
-      spec.t_end = env.length;
-      spec.bone_rx = spec.bone_ry = 11.0;
-      spec.bones = {{8.0, env.length - 10.0, bone_part}};
+      SegmentSpec spec = segment_between(std::move(env), shoulder, elbow, 11.0, 11.0);
+      const int bone_part = bone(fmt::format("humerus_{}", sn), fmt::format("{} humerus", sn), "upper_arm");
+      spec.bones = {{8.0, spec.t_end - 10.0, bone_part}};
       spec.caps = {{s.gh[side], 28.0, cap("shoulder", "humerus", "upper_arm")},
                    {s.elbow[side], 26.0, cap("elbow", "humerus", "upper_arm"), CapLayer::Last}};
       spec.exclusion = &torso_core;
       spec.flesh_part = flesh("upper_arm", "upper_arm", "flesh_arm");
-      set.upper_arm[side] = build_segment(model, spec);
-      set.envelopes.push_back(env);
+      set.upper_arm[side] = mesh_segment(model, spec, set);
     }
     // ---------------------------------------------------------------- forearm
     {
@@ -145,23 +169,14 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
                                         {0.25, 41, 42, 46, 43},
                                         {0.7, 31, 31, 35, 33},
                                         {1.0, 22, 22, 31, 29}});
-      clip_between(env, elbow, wrist);
-      const std::string radius_ulna = fmt::format("radius_ulna_{}", sn);
-      const int bone_part = bone(radius_ulna, fmt::format("{} radius and ulna", sn), "forearm_hand");
-      SegmentSpec spec;
-      spec.name = env.name;
-      spec.envelope = env;
-      spec.start = elbow;
-      spec.end = wrist;
-      spec.t_end = env.length;
-      spec.bone_rx = 10.0;
-      spec.bone_ry = 10.0;
-      spec.bones = {{10.0, env.length - 8.0, bone_part}};
+      SegmentSpec spec = segment_between(std::move(env), elbow, wrist, 10.0, 10.0);
+      const int bone_part =
+          bone(fmt::format("radius_ulna_{}", sn), fmt::format("{} radius and ulna", sn), "forearm_hand");
+      spec.bones = {{10.0, spec.t_end - 8.0, bone_part}};
       spec.caps = {{s.elbow[side], 26.0, cap("elbow", "forearm", "forearm_hand"), CapLayer::First},
                    {s.wrist[side], 22.0, cap("wrist", "forearm", "forearm_hand"), CapLayer::Last}};
       spec.flesh_part = flesh("forearm", "forearm_hand", "flesh_arm");
-      set.forearm[side] = build_segment(model, spec);
-      set.envelopes.push_back(env);
+      set.forearm[side] = mesh_segment(model, spec, set);
     }
     // ---------------------------------------------------------------- hand
     {
@@ -171,22 +186,12 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
                                         {0.6, 41, 41, 14, 14},
                                         {0.9, 30, 30, 11, 11},
                                         {1.0, 16, 16, 8, 8}});
-      clip_between(env, wrist, plane(s.fingertip[side], hand_axis));
-      const std::string hand = fmt::format("hand_{}", sn);
-      const int bone_part = bone(hand, fmt::format("{} hand bones (lumped)", sn), "forearm_hand");
-      SegmentSpec spec;
-      spec.name = env.name;
-      spec.envelope = env;
-      spec.start = wrist;
-      spec.end = plane(s.fingertip[side], hand_axis);
-      spec.t_end = env.length;
-      spec.bone_rx = 14.0;
-      spec.bone_ry = 6.0;
-      spec.bones = {{10.0, 0.55 * env.length, bone_part}};
+      SegmentSpec spec = segment_between(std::move(env), wrist, plane(s.fingertip[side], hand_axis), 14.0, 6.0);
+      const int bone_part = bone(fmt::format("hand_{}", sn), fmt::format("{} hand bones (lumped)", sn), "forearm_hand");
+      spec.bones = {{10.0, 0.55 * spec.t_end, bone_part}};
       spec.caps = {{s.wrist[side], 22.0, cap("wrist", "hand", "forearm_hand"), CapLayer::First}};
       spec.flesh_part = flesh("hand", "forearm_hand", "flesh_arm");
-            set.hand[side] = build_segment(model, spec);
-      set.envelopes.push_back(env);
+      set.hand[side] = mesh_segment(model, spec, set);
     }
     // ---------------------------------------------------------------- thigh
     {
@@ -196,28 +201,15 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
                                         {0.55, 68, 72, 72, 66},
                                         {0.88, 61, 60, 58, 55},
                                         {1.0, 58, 58, 55, 52}});
-      clip_between(env, hip, knee);
+      SegmentSpec spec = segment_between(std::move(env), hip, knee, 14.0, 14.0);
       // Thighs meet at the mid-sagittal plane.
-      env.clips.push_back({Vec3(0.0, 0.0, 0.0), -lateral});
-      const double L = env.length;
-      set.femur_cut[side] = 0.5 * L;
-      const std::string prox = fmt::format("femur_{}_proximal", sn), dist = fmt::format("femur_{}_distal", sn);
-      const int p1 = bone(prox, fmt::format("{} femur, proximal of the load cell", sn), "thigh");
-      const int p2 = bone(dist, fmt::format("{} femur, distal of the load cell", sn), "thigh");
-      SegmentSpec spec;
-      spec.name = env.name;
-      spec.envelope = env;
-      spec.start = hip;
-      spec.end = knee;
-      spec.t_end = L;
-      spec.bone_rx = spec.bone_ry = 14.0;
-      spec.bones = {{10.0, 0.5 * L, p1}, {0.5 * L + 1e-3, L - 12.0, p2}};
+      spec.envelope.clips.push_back({Vec3(0.0, 0.0, 0.0), -lateral});
+      set.femur_cut[side] = 0.5 * spec.t_end;
+      spec.bones = bone_with_load_cell("femur", "femur", "thigh", spec.t_end, 10.0, 12.0);
       spec.caps = {{s.hip[side], 40.0, cap("hip", "femur", "thigh")},
                    {s.knee[side], 36.0, cap("knee", "femur", "thigh"), CapLayer::Last}};
       spec.flesh_part = flesh("thigh", "thigh", "flesh_leg");
-      spec.clearance = 0.5;
-      set.thigh[side] = build_segment(model, spec);
-      set.envelopes.push_back(env);
+      set.thigh[side] = mesh_segment(model, spec, set);
     }
     // ---------------------------------------------------------------- shank
     {
@@ -229,25 +221,13 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
                                         {0.6, 25, 60, 42, 40},
                                         {0.9, 22, 36, 36, 33},
                                         {1.0, 24, 38, 37, 35}});
-      clip_between(env, knee, ankle);
-      const double L = env.length;
-      set.tibia_cut[side] = 0.5 * L;
-      const std::string prox = fmt::format("tibia_{}_proximal", sn), dist = fmt::format("tibia_{}_distal", sn);
-      const int p1 = bone(prox, fmt::format("{} tibia and fibula, proximal of the load cell", sn), "leg");
-      const int p2 = bone(dist, fmt::format("{} tibia and fibula, distal of the load cell", sn), "leg");
-      SegmentSpec spec;
-      spec.name = env.name;
-      spec.envelope = env;
-      spec.start = knee;
-      spec.end = ankle;
-      spec.t_end = L;
-      spec.bone_rx = spec.bone_ry = 13.0;
-      spec.bones = {{12.0, 0.5 * L, p1}, {0.5 * L + 1e-3, L - 10.0, p2}};
+      SegmentSpec spec = segment_between(std::move(env), knee, ankle, 13.0, 13.0);
+      set.tibia_cut[side] = 0.5 * spec.t_end;
+      spec.bones = bone_with_load_cell("tibia", "tibia and fibula", "leg", spec.t_end, 12.0, 10.0);
       spec.caps = {{s.knee[side], 36.0, cap("knee", "tibia", "leg"), CapLayer::First},
                    {s.ankle[side], 26.0, cap("ankle", "tibia", "leg"), CapLayer::Last}};
       spec.flesh_part = flesh("leg", "leg", "flesh_leg");
-            set.shank[side] = build_segment(model, spec);
-      set.envelopes.push_back(env);
+      set.shank[side] = mesh_segment(model, spec, set);
     }
     // ---------------------------------------------------------------- foot
     {
@@ -256,6 +236,7 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
       // centre [ANSUR lateral malleolus height]; breadth 100.5, heel breadth 71.2 mm [ANSUR].
       const Vec3 a0 = s.ankle[side] - 50.0 * f - 40.0 * u;
       const Vec3 a1 = s.ankle[side] + 225.0 * f - 52.0 * u;
+      const Vec3 axis = (a1 - a0).normalized();
       LimbEnvelope env = make_envelope(fmt::format("foot_{}", sn), a0, a1, u, lateral,
                                        {{0.0, 18, 18, 21, 21},
                                         {0.06, 56, 26, 32, 32},
@@ -263,24 +244,13 @@ LimbSet build_limbs(BodyModel& model, const Skeleton& s, const TrunkGeometry& tr
                                         {0.55, 30, 19, 49, 49},
                                         {0.85, 20, 12, 41, 39},
                                         {1.0, 9, 7, 22, 22}});
-      const Vec3 axis = (a1 - a0).normalized();
-      clip_between(env, plane(a0, axis), plane(a1, axis));
-      env.clips.push_back({s.ankle[side], -shank_axis});  // below the ankle plane
-      const std::string foot = fmt::format("foot_{}", sn);
-      const int bone_part = bone(foot, fmt::format("{} foot bones (lumped)", sn), "foot");
-      SegmentSpec spec;
-      spec.name = env.name;
-      spec.envelope = env;
-      spec.start = plane(a0, axis);
-      spec.end = plane(a1, axis);
-      spec.t_end = env.length;
-      spec.bone_rx = 10.0;
-      spec.bone_ry = 14.0;
-      spec.bones = {{22.0, 0.72 * env.length, bone_part}};
+      SegmentSpec spec = segment_between(std::move(env), plane(a0, axis), plane(a1, axis), 10.0, 14.0);
+      spec.envelope.clips.push_back({s.ankle[side], -shank_axis});  // below the ankle plane
+      const int bone_part = bone(fmt::format("foot_{}", sn), fmt::format("{} foot bones (lumped)", sn), "foot");
+      spec.bones = {{22.0, 0.72 * spec.t_end, bone_part}};
       spec.caps = {{s.ankle[side], 36.0, cap("ankle", "foot", "foot")}};
       spec.flesh_part = flesh("foot", "foot", "flesh_leg");
-            set.foot[side] = build_segment(model, spec);
-      set.envelopes.push_back(env);
+      set.foot[side] = mesh_segment(model, spec, set);
     }
   }
   return set;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 
+#include "hbm/model/compile_blocks.hpp"
 #include "hbm/model/compile_structural.hpp"
 
 namespace hbm::model {
@@ -374,13 +375,7 @@ void compile_beams(StructuralContext& sc) {
       } else {
         p.axes = beam_axes(x2 + w2 - x1 - w1, guide);  // the frame of the beam's ends
       }
-      p.element = static_cast<std::int32_t>(bm.id.size());
-      bm.id.push_back(eid);
-      bm.part.push_back(part);
-      bm.nodes.push_back(n1);
-      bm.nodes.push_back(n2);
-      bm.block_of.push_back(-1);
-      bm.lane_of.push_back(-1);
+      p.element = add_two_node_element(bm, eid, part, n1, n2);
       if (pb.rigid) {
         const double rho = m.materials[m.parts[part].material].density;
         bm.rigid_mass.push_back((rho * section.area + section.nsm) * length);
@@ -411,39 +406,27 @@ void compile_beams(StructuralContext& sc) {
   }
   for (const auto& [part, elements] : groups) {
     const PartBeam& pb = parts[part];
-    for (std::size_t begin = 0; begin < elements.size(); begin += kBlockWidth) {
-      BeamBlock block;
-      block.formulation = pb.formulation;
-      block.part = part;
-      block.law = pb.law;
-      block.section = pb.section;
-      block.n = static_cast<int>(std::min<std::size_t>(kBlockWidth, elements.size() - begin));
-      block.element_begin = static_cast<int>(bm.element_index.size());
-      const auto b = static_cast<std::int32_t>(bm.blocks.size());
-      for (int l = 0; l < kBlockWidth; ++l) {
-        const PendingBeam& e = elements[begin + static_cast<std::size_t>(l < block.n ? l : 0)];
-        const NodeIndex n1 = bm.nodes[2 * e.element], n2 = bm.nodes[2 * e.element + 1];
-        block.conn[0][l] = n1;
-        block.conn[1][l] = n2;
-        block.length0[l] = e.length;
-        const Vec3 d(m.node_x0[3 * n2] - m.node_x0[3 * n1], m.node_x0[3 * n2 + 1] - m.node_x0[3 * n1 + 1],
-                     m.node_x0[3 * n2 + 2] - m.node_x0[3 * n1 + 2]);
-        const Vec3 local = e.axes.transpose() * d;
-        for (int a = 0; a < 3; ++a) {
-          block.offset0[a][l] = local[a];
-          for (int k = 0; k < 3; ++k) block.axes0[a][k][l] = e.axes(k, a);
-          block.end_offset0[a][l] = e.w1[a];
-          block.end_offset0[3 + a][l] = e.w2[a];
-        }
-        if (l < block.n && (e.w1.norm() > 0.0 || e.w2.norm() > 0.0)) block.has_end_offsets = true;
-        if (l < block.n) {
-          bm.element_index.push_back(e.element);
-          bm.block_of[e.element] = b;
-          bm.lane_of[e.element] = l;
-        }
+    BeamBlock prototype;
+    prototype.formulation = pb.formulation;
+    prototype.part = part;
+    prototype.law = pb.law;
+    prototype.section = pb.section;
+    pack_blocks(prototype, elements, bm, [&](BeamBlock& block, int l, const PendingBeam& e) {
+      const NodeIndex n1 = bm.nodes[2 * e.element], n2 = bm.nodes[2 * e.element + 1];
+      block.conn[0][l] = n1;
+      block.conn[1][l] = n2;
+      block.length0[l] = e.length;
+      const Vec3 d(m.node_x0[3 * n2] - m.node_x0[3 * n1], m.node_x0[3 * n2 + 1] - m.node_x0[3 * n1 + 1],
+                   m.node_x0[3 * n2 + 2] - m.node_x0[3 * n1 + 2]);
+      const Vec3 local = e.axes.transpose() * d;
+      for (int a = 0; a < 3; ++a) {
+        block.offset0[a][l] = local[a];
+        for (int k = 0; k < 3; ++k) block.axes0[a][k][l] = e.axes(k, a);
+        block.end_offset0[a][l] = e.w1[a];
+        block.end_offset0[3 + a][l] = e.w2[a];
       }
-      bm.blocks.push_back(block);
-    }
+      if (l < block.n && (e.w1.norm() > 0.0 || e.w2.norm() > 0.0)) block.has_end_offsets = true;
+    });
   }
 }
 

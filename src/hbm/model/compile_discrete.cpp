@@ -6,6 +6,7 @@
 #include <map>
 
 #include "hbm/materials/mat_springs.hpp"
+#include "hbm/model/compile_blocks.hpp"
 #include "hbm/model/compile_structural.hpp"
 
 namespace hbm::model {
@@ -146,41 +147,23 @@ void compile_discrete(StructuralContext& sc) {
       }
       p.scale = card.blank("S") || card.real("S") == 0.0 ? 1.0 : card.real("S");
       p.offset = card.real("OFFSET");
-      p.element = static_cast<std::int32_t>(d.id.size());
-      d.id.push_back(eid);
-      d.part.push_back(part);
-      d.nodes.push_back(n1);
-      d.nodes.push_back(n2);
-      d.block_of.push_back(-1);
-      d.lane_of.push_back(-1);
+      p.element = add_two_node_element(d, eid, part, n1, n2);
       groups[part].push_back(p);
     }
   }
   for (const auto& [part, elements] : groups) {
-    for (std::size_t begin = 0; begin < elements.size(); begin += kBlockWidth) {
-      DiscreteBlock block;
-      block.part = part;
-      block.law = part_law[part];
-      block.n = static_cast<int>(std::min<std::size_t>(kBlockWidth, elements.size() - begin));
-      block.element_begin = static_cast<int>(d.element_index.size());
-      const auto b = static_cast<std::int32_t>(d.blocks.size());
-      for (int l = 0; l < kBlockWidth; ++l) {
-        const PendingDiscrete& e = elements[begin + static_cast<std::size_t>(l < block.n ? l : 0)];
-        block.conn[0][l] = d.nodes[2 * e.element];
-        block.conn[1][l] = d.nodes[2 * e.element + 1];
-        block.scale[l] = e.scale;
-        block.offset[l] = e.offset;
-        block.length0[l] = e.length0;
-        for (int k = 0; k < 3; ++k) block.axis0[k][l] = e.axis[k];
-        block.fixed_axis[l] = e.fixed_axis ? 1 : 0;
-        if (l < block.n) {
-          d.element_index.push_back(e.element);
-          d.block_of[e.element] = b;
-          d.lane_of[e.element] = l;
-        }
-      }
-      d.blocks.push_back(block);
-    }
+    DiscreteBlock prototype;
+    prototype.part = part;
+    prototype.law = part_law[part];
+    pack_blocks(prototype, elements, d, [&](DiscreteBlock& block, int l, const PendingDiscrete& e) {
+      block.conn[0][l] = d.nodes[2 * e.element];
+      block.conn[1][l] = d.nodes[2 * e.element + 1];
+      block.scale[l] = e.scale;
+      block.offset[l] = e.offset;
+      block.length0[l] = e.length0;
+      for (int k = 0; k < 3; ++k) block.axis0[k][l] = e.axis[k];
+      block.fixed_axis[l] = e.fixed_axis ? 1 : 0;
+    });
   }
 }
 

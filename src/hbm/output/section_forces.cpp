@@ -86,6 +86,18 @@ model::DiscreteBlockState one(model::DiscreteBlockState s, int l) {
 
 Vec3 at(const std::vector<double>& a, NodeIndex n) { return Vec3(a[3 * n], a[3 * n + 1], a[3 * n + 2]); }
 
+// Moves the distinct ones of the first `count` nodes to the front (in their order) and
+// returns how many there are: duplicated nodes must be taken once.
+int unique_nodes(std::array<NodeIndex, 8>& nodes, int count) {
+  int u = 0;
+  for (int I = 0; I < count; ++I) {
+    bool seen = false;
+    for (int J = 0; J < u; ++J) seen = seen || nodes[J] == nodes[I];
+    if (!seen) nodes[u++] = nodes[I];
+  }
+  return u;
+}
+
 }  // namespace
 
 SectionForces::SectionForces(const model::Model& m)
@@ -129,57 +141,39 @@ const std::vector<SectionForce>& SectionForces::compute(const model::Model& m, c
         for (int c = 0; c < 3; ++c) force_[3 * n + c] = moment_[3 * n + c] = 0.0;
       }
     };
-    // Duplicated nodes (degenerate hexahedra, triangles) must be taken once.
-    auto unique_nodes = [](std::array<NodeIndex, 8>& nodes, int count) {
-      int u = 0;
-      for (int I = 0; I < count; ++I) {
-        bool seen = false;
-        for (int J = 0; J < u; ++J) seen = seen || nodes[J] == nodes[I];
-        if (!seen) nodes[u++] = nodes[I];
-      }
-      return u;
+    // Runs the kernel on lane l of a block alone (a one-lane copy of the block and of its
+    // state) and takes what it adds at the element's first `corners` nodes, each once
+    // (degenerate hexahedra and triangles repeat nodes).
+    auto take_lane = [&](const auto& block, const auto& state, int l, int corners, auto&& kernel) {
+      const auto copy = one(block, l);
+      auto copy_state = one(state, l);
+      kernel(copy, copy_state);
+      std::array<NodeIndex, 8> nodes{};
+      for (int I = 0; I < corners; ++I) nodes[I] = block.conn[I][l];
+      take(nodes.data(), unique_nodes(nodes, corners));
     };
-    for (const auto& [b, l] : solid_lanes_[k]) {
-      const model::SolidBlock& block = m.solid_blocks[b];
-      const model::SolidBlock copy = one(block, l);
-      model::SolidBlockState state = one(s.solid[b], l);
-      elements::solid_block_forces(m, copy, state, solid_in, force_.data());
-      std::array<NodeIndex, 8> nodes{};
-      for (int I = 0; I < 8; ++I) nodes[I] = block.conn[I][l];
-      take(nodes.data(), unique_nodes(nodes, 8));
-    }
+    for (const auto& [b, l] : solid_lanes_[k])
+      take_lane(m.solid_blocks[b], s.solid[b], l, 8, [&](const auto& block, auto& state) {
+        elements::solid_block_forces(m, block, state, solid_in, force_.data());
+      });
+    // Shells, beams and discrete elements in blocks (rigid ones, block -1, carry no force).
+    auto take_structural = [&](const std::vector<std::int32_t>& section_elements, const auto& elements,
+                               const auto& states, int corners, auto&& kernel) {
+      for (std::int32_t e : section_elements) {
+        const int b = elements.block_of[e], l = elements.lane_of[e];
+        if (b >= 0) take_lane(elements.blocks[b], states[b], l, corners, kernel);
+      }
+    };
     double* moment = moment_.data();
-    for (std::int32_t e : cs.shells) {
-      const int b = m.shells.block_of[e], l = m.shells.lane_of[e];
-      if (b < 0) continue;
-      const model::ShellBlock& block = m.shells.blocks[b];
-      const model::ShellBlock copy = one(block, l);
-      model::ShellBlockState state = one(s.structural.shells[b], l);
-      elements::shell_block_forces(m, copy, state, in, force_.data(), moment);
-      std::array<NodeIndex, 8> nodes{};
-      for (int I = 0; I < 4; ++I) nodes[I] = block.conn[I][l];
-      take(nodes.data(), unique_nodes(nodes, 4));
-    }
-    for (std::int32_t e : cs.beams) {
-      const int b = m.beams.block_of[e], l = m.beams.lane_of[e];
-      if (b < 0) continue;
-      const model::BeamBlock& block = m.beams.blocks[b];
-      const model::BeamBlock copy = one(block, l);
-      model::BeamBlockState state = one(s.structural.beams[b], l);
-      elements::beam_block_forces(m, copy, state, in, force_.data(), moment);
-      std::array<NodeIndex, 8> nodes{block.conn[0][l], block.conn[1][l]};
-      take(nodes.data(), unique_nodes(nodes, 2));
-    }
-    for (std::int32_t e : cs.discretes) {
-      const int b = m.discretes.block_of[e], l = m.discretes.lane_of[e];
-      if (b < 0) continue;
-      const model::DiscreteBlock& block = m.discretes.blocks[b];
-      const model::DiscreteBlock copy = one(block, l);
-      model::DiscreteBlockState state = one(s.structural.discretes[b], l);
-      elements::discrete_block_forces(m, copy, state, in, force_.data(), moment);
-      std::array<NodeIndex, 8> nodes{block.conn[0][l], block.conn[1][l]};
-      take(nodes.data(), unique_nodes(nodes, 2));
-    }
+    take_structural(cs.shells, m.shells, s.structural.shells, 4, [&](const auto& block, auto& state) {
+      elements::shell_block_forces(m, block, state, in, force_.data(), moment);
+    });
+    take_structural(cs.beams, m.beams, s.structural.beams, 2, [&](const auto& block, auto& state) {
+      elements::beam_block_forces(m, block, state, in, force_.data(), moment);
+    });
+    take_structural(cs.discretes, m.discretes, s.structural.discretes, 2, [&](const auto& block, auto& state) {
+      elements::discrete_block_forces(m, block, state, in, force_.data(), moment);
+    });
     // Belt elements: tension T pulls each end towards the other.
     for (std::int32_t e : cs.belts) {
       const model::BeltElement& belt = m.belts.elements[e];

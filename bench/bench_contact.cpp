@@ -1,9 +1,9 @@
 // Contact cost (issue 5). Two parts:
 //  - BM_ContactSearch / BM_ContactForces: the bucket search and the penalty pass (pair
 //    forces + assembly) of a symmetric two-pass surface-to-surface interface between two
-//    flat sheets of quadrilateral segments, the upper one shifted by a third of a segment
-//    and pressed 1% of a segment into the lower one (every node touches: the force pass's
-//    worst case). Sizes 10k, 100k and 1M segments in all (both sheets), 1 and 2 threads;
+//    flat sheets of quadrilateral segments (sides made by build_surface), the upper one
+//    shifted by a third of a segment and pressed 1% of a segment into the lower one (every
+//    node touches: the force pass's worst case). Sizes 10k, 100k and 1M segments in all (both sheets), 1 and 2 threads;
 //    the cost per segment should stay flat (linear growth). Built directly on the contact
 //    kernels (no deck), lazily per size, about 1 GB at 1M segments.
 //  - BM_HubOnBlock: the hub test deck (tests/contact/hub_test.cpp: 23.4 kg rigid hub at
@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -23,6 +24,7 @@
 #include "hbm/contact/contact_model.hpp"
 #include "hbm/contact/contact_state.hpp"
 #include "hbm/contact/node_to_segment.hpp"
+#include "hbm/contact/surface.hpp"
 #include "hbm/io/keyword/reader.hpp"
 #include "hbm/model/compile.hpp"
 #include "hbm/model/state.hpp"
@@ -33,31 +35,32 @@ namespace {
 using hbm::NodeIndex;
 namespace contact = hbm::contact;
 
-// A flat n x n sheet of unit segments at height z, normal +z (up) or -z.
-contact::Surface sheet(int n, double dx, double z, bool up, NodeIndex first, std::vector<double>& x) {
-  contact::Surface s;
+// The segments of a flat n x n sheet of unit squares at height z, normal +z (up) or -z;
+// its nodes are appended to x.
+std::vector<contact::Face> sheet(int n, double dx, double z, bool up, std::vector<double>& x) {
+  const NodeIndex first = static_cast<NodeIndex>(x.size() / 3);
   auto id = [&](int i, int j) { return first + static_cast<NodeIndex>(i + (n + 1) * j); };
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      x.insert(x.end(), {i + dx, j + dx, z});
-      s.node.push_back(id(i, j));
-    }
+    for (int i = 0; i <= n; ++i) x.insert(x.end(), {i + dx, j + dx, z});
+  std::vector<contact::Face> faces;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      contact::Segment g = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
-      if (!up) std::swap(g[1], g[3]);
-      s.segment.push_back(g);
+      contact::Face f;  // a free segment: no element behind it
+      f.nodes = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
+      if (!up) std::swap(f.nodes[1], f.nodes[3]);
+      faces.push_back(f);
     }
-  const std::size_t ns = s.segment.size(), nn = s.node.size();
-  s.segment_offset.assign(ns, 0.0);
-  s.segment_stiffness.assign(ns, 1.0);
-  s.segment_depth_limit.assign(ns, 0.5);
-  s.segment_area.assign(ns, 1.0);
-  s.segment_two_sided.assign(ns, 0);
-  s.segment_opposite.assign(ns, {hbm::kNone, hbm::kNone, hbm::kNone, hbm::kNone});  // no solid behind the sheets
-  s.node_offset.assign(nn, 0.0);
-  s.node_stiffness.assign(nn, 1.0);
-  s.mean_segment_size = 1.0;
+  return faces;
+}
+
+// A side made by the library's own build_surface (so it has every per-segment array), one
+// sided, with unit stiffness: free segments carry none of their own.
+contact::Surface side(const hbm::model::Model& m, const std::vector<contact::Face>& faces) {
+  contact::SurfaceOptions o;
+  o.free_two_sided = false;
+  contact::Surface s = contact::build_surface(m, faces, {}, o);
+  std::fill(s.segment_stiffness.begin(), s.segment_stiffness.end(), 1.0);
+  std::fill(s.node_stiffness.begin(), s.node_stiffness.end(), 1.0);
   return s;
 }
 
@@ -69,10 +72,14 @@ struct Sheets {
   explicit Sheets(int n) {
     contact::Interface in;
     in.kind = contact::Kind::SurfaceToSurface;
-    in.side[0] = sheet(n, 0.0, 0.0, true, 0, x);
-    in.side[1] = sheet(n, 1.0 / 3.0, -0.01, false, static_cast<NodeIndex>(x.size() / 3), x);
+    const auto lower = sheet(n, 0.0, 0.0, true, x), upper = sheet(n, 1.0 / 3.0, -0.01, false, x);
+    hbm::model::Model m;
+    m.n_nodes = static_cast<int>(x.size() / 3);
+    m.node_x0 = x;
+    in.side[0] = side(m, lower);
+    in.side[1] = side(m, upper);
     in.passes = {contact::Pass{0, 1, false}, contact::Pass{1, 0, false}};
-    for (const auto& side : in.side) in.nodes.insert(in.nodes.end(), side.node.begin(), side.node.end());
+    for (const contact::Surface& s : in.side) in.nodes.insert(in.nodes.end(), s.node.begin(), s.node.end());
     in.search_margin = 0.25;
     segments = in.side[0].n_segments() + in.side[1].n_segments();
     model.interfaces.push_back(std::move(in));

@@ -19,10 +19,12 @@
 // d / L = p / (SLSFAC K): independent of the mesh, set by pressure over bulk modulus.
 // At the 15.6 kN peak (p = 0.69 MPa) that is 5.3 mm = 21% of L; the run reaches 8.6 mm
 // (34%), the excess being the pressure concentration under the hub's edges. 10% would need
-// K above ~0.25 GPa (PR >= 0.4993 at this shear modulus); those near-incompressible blocks
-// (PR 0.4995 ... 0.49998) stop with non-finite energy in the solid/Ogden kernels under the
-// hub edge before the hub stops (elements' issue, not contact's), so the test checks the
-// penalty law instead: the deepest node stays below twice the static estimate p_peak A / k0.
+// K above ~0.25 GPa (PR >= 0.4993 at this shear modulus), a different block, so the test
+// checks the penalty law instead: the deepest node stays below twice the static estimate
+// p_peak A / k0. (Near-incompressible blocks once stopped with non-finite energy under the
+// hub edge: the one-point hexahedron gave the Ogden law the mean F of the initial gradients,
+// whose det reached 0 at V / V0 = 1 in the hourglass-distorted elements there; see the
+// occupant-flesh test at the end and solid_hex8.cpp.)
 //
 // At the occupant model's step (2.8 us by *CONTROL_TIMESTEP LCTM) k1 = 0.5 SOFSCL m / dt_c^2
 // = 50 kN/mm acts, 600 times k0, and keeps the hub out: the deepest node stays below 10%
@@ -120,12 +122,18 @@ HubRun run_hub(double dt_cap = 0.0) {
     peak_force = std::max(peak_force, f);
     worst_force = std::max(worst_force, std::fabs(hub_mass * a - f));
     // Penetration of a block surface node into the hub (a 150 x 150 x 30 box that only
-    // translates): its distance to the nearest way out of the box, when inside.
+    // translates) through its face or sides: its distance to the nearest way out of the box,
+    // when inside. Nodes nearest its back face are left out: once the hub is deeper in than
+    // its 30 mm (41 mm by 19 ms) the flesh closes over that face, which a real impactor (85 mm
+    // deep, on its shaft) does not offer; the 85 mm hub here shows an open contact defect
+    // (sliding energy -218 J as the flesh folds round its edges; docs/contact.md).
     const double xc = r.x(kHubFirst, 0) + 75.0, yc = r.x(kHubFirst, 1) + 75.0, bottom = r.x(kHubFirst, 2);
     for (int id = top_first; id <= top_last; ++id) {
       const double dx = 75.0 - std::fabs(r.x(id, 0) - xc), dy = 75.0 - std::fabs(r.x(id, 1) - yc);
-      const double dz = std::min(r.x(id, 2) - bottom, bottom + 30.0 - r.x(id, 2));
-      worst_pen = std::max(worst_pen, std::min({dx, dy, dz}));
+      const double front = r.x(id, 2) - bottom, back = bottom + 30.0 - r.x(id, 2);
+      const double depth = std::min({dx, dy, front, back});
+      if (depth > 0.0 && back == depth) continue;  // in through the back face
+      worst_pen = std::max(worst_pen, depth);
     }
   }
   out = {worst_pen, peak_force, worst_balance, worst_force / peak_force, r.s.bodies[0].v.z(), least_sliding, e0,
@@ -166,6 +174,89 @@ TEST(Hub, RigidHubIntoSoftOgdenBlockAtTheOccupantModelsStep) {
     std::printf("hub at %.2g ms: penetration %.3f mm, peak force %.2f kN, balance %.4f, force error %.2e of peak, "
                 "least sliding energy %.3g J of %.4g J\n", kStep, h.penetration, h.peak_force, h.balance,
                 h.force_error, h.least_sliding, h.impact_energy);
+}
+
+// The occupant model's trunk flesh (body/materials.cpp flesh_trunk: *MAT_OGDEN_RUBBER RO
+// 1.1e-6, PR 0.49998, MU1 3.5e-8, ALPHA1 20, three Prony rows; *HOURGLASS IHQ 5, QM 0.1) under
+// the same hub at the model's top speed, 10 mm/ms, until the hub face is 120 mm into the
+// 150 mm block (beyond that the flesh has flowed out from under it and the hub meets the held
+// bottom nodes, which nothing here can stop). K = 2 G (1 + nu) / (3 (1 - 2 nu)) = 8.75 MPa is
+// 25000 times G: the elements under the hub edge squeeze out at V / V0 = 1 in strongly
+// hourglass-distorted shapes. With the mean F of the initial gradients their det F reached 0
+// there: the stress did work the element never stored (this run: an element at -15.6 J by
+// 121 mm; at 6.7 mm/ms later the total energy x10, or with ALPHA 2, 1e195 GPa and inf).
+// Checks: every step runs, the energy balance closes within 2% (a passive block: kinetic +
+// internal + hourglass + sliding stays at the impact energy), and no element's internal energy
+// (stored plus Prony-dissipated work, >= 0 for this law) falls below -1e-3 of the impact energy.
+struct FleshRun {
+  double balance = 0.0, least_element_energy = 0.0, impact_energy = 0.0, depth = 0.0;
+  long cycles = 0;
+  bool ok = false, finite = true;
+};
+
+std::string flesh_deck(double speed, double dt_cap) {
+  std::string deck = hub_deck(dt_cap);
+  auto swap = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = deck.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    deck.replace(at, from.size(), to);
+  };
+  swap(fmt::format("*MAT_OGDEN_RUBBER\n         1    1.0E-6{:10.4g}\n{:10.4g}\n{:10.4g}\n", kPr, kMu, kAlpha),
+       "*MAT_OGDEN_RUBBER\n         1    1.1E-6   0.49998\n"
+       "    3.5E-8\n      20.0\n    8.0E-7     0.006\n    1.8E-6      0.05\n    2.2E-6       0.6\n");
+  swap("*HOURGLASS\n         1         4      0.05\n", "*HOURGLASS\n         1         5       0.1\n");
+  swap("       0.0       0.0      -6.7\n", fmt::format("       0.0       0.0{:10.4g}\n", -speed));
+  return deck;
+}
+
+FleshRun run_flesh(double speed, double dt_cap = 0.0) {
+  FleshRun out;
+  auto m = test::compile_deck(flesh_deck(speed, dt_cap), /*allow_warnings=*/true);  // IHQ 5: a note
+  if (!m) return out;
+  test::Runner r(std::move(*m));
+  const double hub_mass = r.m.bodies[0].mass;
+  double e0 = -1.0;
+  while (r.x(kHubFirst, 2) > 30.0 && r.s.time < 40.0) {
+    const std::vector<double> v_before = r.s.v;
+    const Vec3 vb_before = r.s.bodies[0].v;
+    if (!r.step()) return out;
+    double kinetic = 0.0;
+    for (int i = 0; i < r.m.n_nodes; ++i) {
+      if (r.m.node_body[i] != kNone) continue;
+      for (int k = 0; k < 3; ++k) {
+        const double v = 0.5 * (v_before[3 * i + k] + r.s.v[3 * i + k]);
+        kinetic += 0.5 * r.s.mass[i] * v * v;
+      }
+    }
+    kinetic += 0.5 * hub_mass * (0.5 * (vb_before + r.s.bodies[0].v)).squaredNorm();
+    const model::Energies& e = r.s.energy;
+    const double total = kinetic + e.internal + e.hourglass + e.sliding;
+    if (e0 < 0) e0 = total;
+    out.finite = out.finite && std::isfinite(total);
+    out.balance = std::max(out.balance, std::fabs(total - e0) / e0);
+    for (const model::SolidBlockState& st : r.s.solid)
+      for (double ie : st.internal_energy) out.least_element_energy = std::min(out.least_element_energy, ie);
+  }
+  out.impact_energy = e0;
+  out.depth = 151.0 - r.x(kHubFirst, 2);
+  out.cycles = r.s.cycle;
+  out.ok = true;
+  return out;
+}
+
+void expect_flesh(const FleshRun& f, const char* what) {
+  ASSERT_TRUE(f.ok) << what;
+  EXPECT_TRUE(f.finite) << what;
+  EXPECT_GT(f.depth, 120.0) << what << ": the hub went 120 mm in (mm)";
+  EXPECT_LT(f.balance, 0.02) << what;
+  EXPECT_GT(f.least_element_energy, -1e-3 * f.impact_energy) << what << ": an element made energy (J)";
+  if (::testing::Test::HasFailure())
+    std::printf("%s: %ld cycles, depth %.1f mm, balance %.4f of %.4g J, least element energy %.3g J\n", what, f.cycles,
+                f.depth, f.balance, f.impact_energy, f.least_element_energy);
+}
+
+TEST(Hub, RigidHubIntoTheOccupantModelsFleshAt10MmPerMs) {
+  expect_flesh(run_flesh(10.0), "free step");
 }
 
 }  // namespace

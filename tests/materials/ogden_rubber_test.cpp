@@ -49,7 +49,7 @@ std::string ogden_card(const OgdenSet& set, double pr, const std::string& prony 
     mu += fmt::format("{:10.4g}", set.mu[j]);
     alpha += fmt::format("{:10.4g}", set.alpha[j]);
   }
-  return fmt::format("*MAT_OGDEN_RUBBER\n         1    1.0E-6{:10.6g}\n{}\n{}\n{}", pr, mu, alpha, prony);
+  return fmt::format("*MAT_OGDEN_RUBBER\n         1    1.0E-6{:10.7g}\n{}\n{}\n{}", pr, mu, alpha, prony);
 }
 
 double uniaxial(const OgdenSet& s, double lambda) {
@@ -160,14 +160,16 @@ struct Element {
     if (m) model = std::move(*m);
     state = model::make_state(model);
   }
-  // Places the nodes at R (F X) with velocities v and runs the kernel once.
+  // Places the nodes at x = F X with velocities v and runs the kernel once. Without v the
+  // nodes get the solver's v = (x - x_before) / dt, from which the hexahedron integrates F
+  // (exactly, for a homogeneous motion of any size); the tetrahedron takes F from x.
   void place(const Mat3& F, const std::vector<Vec3>& velocity, double dt) {
     for (int n = 0; n < model.n_nodes; ++n) {
       const Vec3 X(model.node_x0[3 * n], model.node_x0[3 * n + 1], model.node_x0[3 * n + 2]);
       const Vec3 x = F * X;
       for (int k = 0; k < 3; ++k) {
+        state.v[3 * n + k] = velocity.empty() ? (x[k] - state.x[3 * n + k]) / dt : velocity[n][k];
         state.x[3 * n + k] = x[k];
-        state.v[3 * n + k] = velocity.empty() ? 0.0 : velocity[n][k];
       }
     }
     elements::SolidStepInput in{state.x.data(), state.v.data(), dt, 0.0};
@@ -188,10 +190,16 @@ TEST(OgdenRubber, RigidRotationOfAPrestressedElementRotatesItsStress) {
   Mat3 F0;
   F0 << 1.3, 0.25, 0.0, -0.1, 0.85, 0.15, 0.05, 0.0, 0.95;
   const Mat3 R = Eigen::AngleAxisd(1.9, Vec3(1.0, -2.0, 0.5).normalized()).toRotationMatrix();
-  for (bool tet : {false, true}) {
+  Mat3 sigma_tet = Mat3::Zero();
+  for (bool tet : {true, false}) {
     Element e(card, 5, tet);
     e.place(F0, {}, 1e-6);
     const Mat3 sigma0 = e.stress();
+    // The hexahedron's F, integrated over the one jump from X to F0 X, is F0 itself: the
+    // same stress as the tetrahedron's F from x (both exact for a homogeneous F).
+    if (tet) sigma_tet = sigma0;
+    EXPECT_GT(sigma0.norm(), 0.1);
+    EXPECT_LE((sigma0 - sigma_tet).norm(), 1e-10 * sigma_tet.norm()) << sigma0 << "\ntet\n" << sigma_tet;
     e.place(R * F0, {}, 1e-6);
     const Mat3 expected = R * sigma0 * R.transpose();
     EXPECT_LE((e.stress() - expected).norm(), 1e-11 * sigma0.norm()) << (tet ? "tet" : "hex") << "\n" << e.stress()
@@ -199,11 +207,52 @@ TEST(OgdenRubber, RigidRotationOfAPrestressedElementRotatesItsStress) {
   }
 }
 
+// The compressible closed form, volumetric term included (LS-DYNA law 77: W_vol =
+// K (J - 1 - ln J), so p = K (1 - 1/J), K = 2 G (1 + nu) / (3 (1 - 2 nu))), at a homogeneous
+// F with J = 1.027 and shear, on the hexahedron (F integrated over one jump) and the
+// tetrahedron (F from x); the answer from Eigen's eigen-solver of b_bar = J^(-2/3) F F^T.
+Mat3 closed_form_stress(const OgdenSet& set, double nu, const Mat3& F) {
+  const double J = F.determinant();
+  const Mat3 b_bar = std::pow(J, -2.0 / 3.0) * F * F.transpose();
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(b_bar);
+  double G = 0.0;
+  for (std::size_t j = 0; j < set.mu.size(); ++j) G += 0.5 * set.mu[j] * set.alpha[j];
+  const double K = 2.0 * G * (1.0 + nu) / (3.0 * (1.0 - 2.0 * nu));
+  Mat3 sigma = K * (1.0 - 1.0 / J) * Mat3::Identity();
+  for (std::size_t j = 0; j < set.mu.size(); ++j) {
+    Vec3 p;
+    for (int k = 0; k < 3; ++k) p[k] = std::pow(std::sqrt(eig.eigenvalues()[k]), set.alpha[j]);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 n = eig.eigenvectors().col(k);
+      sigma += set.mu[j] * (p[k] - p.sum() / 3.0) / J * n * n.transpose();
+    }
+  }
+  return sigma;
+}
+
+TEST(OgdenRubber, CompressibleStressWithTheVolumetricTermMatchesTheClosedForm) {
+  Mat3 F;
+  F << 1.15, 0.12, 0.0, 0.0, 0.94, 0.05, 0.0, 0.0, 0.95;
+  for (int k : {0, 3})
+    for (double nu : {0.49998, 0.4999983}) {
+      const Mat3 expected = closed_form_stress(sets()[k], nu, F);
+      for (bool tet : {false, true}) {
+        Element e(ogden_card(sets()[k], nu), 7, tet);
+        e.place(F, {}, 1e-6);
+        EXPECT_LE((e.stress() - expected).norm(), 1e-9 * expected.norm())
+            << sets()[k].name << " nu " << nu << (tet ? " tet\n" : " hex\n") << e.stress() << "\nexpected\n" << expected;
+      }
+    }
+}
+
 TEST(OgdenRubber, StepwiseRotationCarriesThePronyStress) {
   // Prony terms that do not relax (beta tiny) hold the stress of a fast stretch; a quarter
   // turn in 2000 steps must rotate the total stress (the Prony part through the Jaumann rate).
+  // On the tetrahedron, whose F comes from x alone: this test feeds the spin at the half-step
+  // geometry (D = 0 exactly), not the solver's v = (x_n - x_n-1) / dt from which the
+  // hexahedron integrates F (RigidRotationOfAPrestressedElementRotatesItsStress covers that).
   const std::string card = ogden_card(sets()[1], 0.4999, "    4.0E-6     1e-12\n");
-  Element e(card, 9);
+  Element e(card, 9, /*tet=*/true);
   const int n_load = 50, n_turn = 2000;
   const double dt = 1e-3;
   Mat3 F = Mat3::Identity();

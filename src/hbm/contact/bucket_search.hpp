@@ -5,13 +5,14 @@
 // Each segment box is inflated by the search margin, the largest secondary offset, its own
 // offset and its penetration limit, and entered in every cell it overlaps; the cell edge is
 // the mean segment size plus twice the mean inflation, so a segment sits in at most eight
-// cells. Cells are hashed into a table of a power of two at least twice the number of
-// entries (memory and time linear in the segments, whatever the extent of the model); a
-// collision only adds segments that the box test then rejects. A node looks in the one
-// cell it lies in and keeps the segments whose box holds it: the candidates. Building the
-// table is one serial counting sort; the boxes and the queries run in parallel over fixed
-// chunks of nodes, and the candidates come out in node order then segment order, so the
-// lists are the same for any thread count.
+// cells. Cells are hashed into a table of a power of two at least the number of entries
+// (memory and time linear in the segments, whatever the extent of the model); a collision
+// only adds segments that the box test then rejects. A node looks in the one
+// cell it lies in and keeps the segments whose box holds it: the candidates. Everything
+// runs in parallel over fixed chunks (of segments for the boxes and the table, a stable
+// two-level counting sort; of nodes for the queries), and the candidates come out in node
+// order then segment order, so the lists are the same for any thread count: exactly the
+// segments whose box holds the node, whatever the cell size or hash collisions.
 
 #include <vector>
 

@@ -26,6 +26,12 @@ struct BucketGrid {
   std::vector<std::int32_t> bucket_end;    // [table] filled end (duplicates skipped)
   std::vector<std::int32_t> item;          // segment indices, bucket after bucket
   std::vector<double> box;                 // [6 n_segments] inflated bounding boxes (min xyz, max xyz)
+  // Scratch of the parallel build (bucket_search.cpp), kept to avoid reallocation.
+  std::vector<double> chunk_geometry;         // [4 n_chunks] lowest corner, summed extent
+  std::vector<std::int32_t> chunk_offset;     // [n_chunks x bins] entry slots, then node-chunk bases
+  std::vector<std::int32_t> bin_begin;        // [bins + 1] entries of each coarse bin
+  std::vector<std::uint32_t> entry_hash;      // [entries] bucket of each (cell, segment) entry, by bin
+  std::vector<std::int32_t> entry_segment;    // [entries] its segment
 };
 
 // One pass: the nodes of one side against the segments of the other (or the same) side.

@@ -188,22 +188,44 @@ SolidStepResult hex8_one_point(const model::Model& model, const model::SolidBloc
   alignas(64) double volume_ratio[W];
 #pragma omp simd
   for (int l = 0; l < W; ++l) volume_ratio[l] = volume[l] / block.volume0[l];
-  // Laws that take F get the mean deformation gradient F_ij = sum_I x_iI b0_jI / V0.
+  // Laws that take F get F integrated from the element's own velocity gradient,
+  //   F_n = (I - dt L_n)^-1 F_n-1,   L_n = sum_I v_I b_I(x_n) / V_n,
+  // exact for any homogeneous motion (x_n = x_n-1 + dt v, so x_n-1 = (I - dt L_n) x_n), so it
+  // equals the mean F = sum_I x_I b0_I / V0 of an undistorted element. It follows the L of
+  // the stress power and of the volume (dV/dt = V tr L), so the law's stress does work
+  // W(F) and det F stays near V / V0 when hourglass modes distort the element; the mean F
+  // reaches det F = 0 at V / V0 = 1 there (a hub edge in PR 0.49998 flesh), and the
+  // isochoric det F^(-1/3) then blew up. det(I - dt L) <= 0: inverted within the step.
   alignas(64) double Fg[9][W];
+  alignas(64) double inverted[W] = {};
   const bool uses_f = material.uses_deformation_gradient;
   if (uses_f) {
-    const double* g0 = block.gradient0.data();  // [3][8][W]
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        double* out = Fg[3 * i + j];
+    double* Fs = st.deformation.data();  // [9][W]
 #pragma omp simd
-        for (int l = 0; l < W; ++l) out[l] = 0.0;
-        for (int I = 0; I < 8; ++I) {
-          const double* g = g0 + (j * 8 + I) * W;
-#pragma omp simd
-          for (int l = 0; l < W; ++l) out[l] += X[i][I][l] * g[l];
+    for (int l = 0; l < W; ++l) {
+      const double h = dt * inv_volume[l];
+      double a[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) a[i][j] = (i == j ? 1.0 : 0.0) - h * L[i][j][l];
+      const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1], c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2],
+                   c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
+      const double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
+      inverted[l] = det > 0.0 ? 0.0 : 1.0;
+      const double r = det > 0.0 ? 1.0 / det : 0.0;
+      // (I - dt L)^-1 = adjugate / det.
+      const double inv[3][3] = {{c00 * r, (a[0][2] * a[2][1] - a[0][1] * a[2][2]) * r, (a[0][1] * a[1][2] - a[0][2] * a[1][1]) * r},
+                                {c01 * r, (a[0][0] * a[2][2] - a[0][2] * a[2][0]) * r, (a[0][2] * a[1][0] - a[0][0] * a[1][2]) * r},
+                                {c02 * r, (a[0][1] * a[2][0] - a[0][0] * a[2][1]) * r, (a[0][0] * a[1][1] - a[0][1] * a[1][0]) * r}};
+      double f[9];
+      for (int c = 0; c < 9; ++c) f[c] = Fs[c * W + l];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double v = inv[i][0] * f[j] + inv[i][1] * f[3 + j] + inv[i][2] * f[6 + j];
+          // An inverted lane keeps its F (the block stops on it; the law sees no garbage).
+          Fg[3 * i + j][l] = det > 0.0 ? v : f[3 * i + j];
         }
-      }
+      for (int c = 0; c < 9; ++c) Fs[c * W + l] = Fg[c][l];
+    }
   }
   materials::BlockStrain strain{n, dt, in.time, &d[0][0], &w[0][0], uses_f ? &Fg[0][0] : nullptr, volume_ratio};
   materials::BlockStress stress{sigma, sound_speed, st.alive.data()};
@@ -327,7 +349,7 @@ SolidStepResult hex8_one_point(const model::Model& model, const model::SolidBloc
     }
   }
 
-  return finish_solid_block(block, st, n, &F[0][0][0], 8, energy, hg_energy, node_force);
+  return finish_solid_block(block, st, n, &F[0][0][0], 8, energy, hg_energy, node_force, uses_f ? inverted : nullptr);
 }
 
 }  // namespace hbm::elements

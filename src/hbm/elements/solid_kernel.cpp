@@ -21,7 +21,7 @@ SolidStepResult solid_block_forces(const model::Model& model, const model::Solid
 
 SolidStepResult finish_solid_block(const model::SolidBlock& block, model::SolidBlockState& st, int n,
                                    const double* F, int n_nodes, const double* energy, const double* hg_energy,
-                                   double* node_force) {
+                                   double* node_force, const double* inverted) {
   SolidStepResult result;
   const double* alive = st.alive.data();
   double* internal = st.internal_energy.data();
@@ -49,11 +49,14 @@ SolidStepResult finish_solid_block(const model::SolidBlock& block, model::SolidB
   // The first bad lane, only when there is one.
   st.bad_lane = -1;
   st.bad_kind = 0;
+  if (inverted)
+    for (int l = 0; l < n; ++l) trouble = trouble || (alive[l] != 0.0 && inverted[l] != 0.0);
   if (trouble)
     for (int l = 0; l < n; ++l) {
-      if (alive[l] == 0.0 || (volume[l] > 0.0 && std::isfinite(energy[l]))) continue;
+      const bool flipped = inverted && inverted[l] != 0.0;
+      if (alive[l] == 0.0 || (volume[l] > 0.0 && std::isfinite(energy[l]) && !flipped)) continue;
       st.bad_lane = l;
-      st.bad_kind = std::isfinite(volume[l]) && volume[l] <= 0.0 ? 1 : 2;
+      st.bad_kind = flipped || (std::isfinite(volume[l]) && volume[l] <= 0.0) ? 1 : 2;
       break;
     }
   // Scatter-add, lane by lane and corner by corner: a fixed order for every node.

@@ -17,9 +17,10 @@ inline double block_volume0(const model::SolidBlock& block, int lane) { return b
 
 // Common tail of every kernel: instability flags, energies, smallest step and the
 // scatter-add of F[3][n_nodes][W] into the nodal forces (lanes past n and eroded lanes
-// contribute nothing).
+// contribute nothing). inverted[l] != 0 (optional): the lane's deformation inverted this
+// step, reported like a negative volume.
 SolidStepResult finish_solid_block(const model::SolidBlock& block, model::SolidBlockState& state, int n,
                                    const double* F, int n_nodes, const double* energy, const double* hg_energy,
-                                   double* node_force);
+                                   double* node_force, const double* inverted = nullptr);
 
 }  // namespace hbm::elements

@@ -20,8 +20,8 @@ struct BlockStrain {
   const double* w = nullptr;    // [3][W] spin W
   const double* F = nullptr;    // [9][W] deformation gradient (row-major), null unless requested
   const double* volume_ratio = nullptr;  // [W] J = V / V0
-  // F is the element's mean deformation gradient sum_I x_I (x) b0_I / V0 (b0 the volume
-  // gradients of the initial geometry); given to laws with Material::uses_deformation_gradient.
+  // F is the element's deformation gradient (tetrahedron: from x; ELFORM 1: integrated from
+  // the element's L, solid_hex8.cpp); given to laws with Material::uses_deformation_gradient.
 };
 
 struct BlockStress {

@@ -14,7 +14,7 @@
 // n_i the eigenvectors of b_bar. The stress is a function of F alone, so it is objective
 // by construction (the element's Jaumann rotation of the stored stress is overwritten).
 // J is the element's volume ratio V / V0 (exact for any hexahedron, so the pressure work
-// balances the nodal forces), F_bar uses det F of the element's mean F.
+// balances the nodal forces), F_bar uses det F of the element's F (block_io.hpp).
 // Rate effects: the Prony series and G/SIGF damping of viscous_terms.hpp, added to the
 // hyperelastic stress.
 // Wave speed: c^2 = (K + 4/3 G_t) / rho0 with the tangent shear estimate

@@ -1,5 +1,6 @@
 #include "hbm/model/state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hbm::model {
@@ -33,6 +34,10 @@ State make_state(const Model& m) {
     st.alive.assign(W, 1.0);
     st.internal_energy.assign(W, 0.0);
     st.hourglass_energy.assign(W, 0.0);
+    if (block.formulation == SolidFormulation::HexOnePoint && m.materials[block.material].uses_deformation_gradient) {
+      st.deformation.assign(9 * W, 0.0);  // F = I
+      for (std::size_t c : {0, 4, 8}) std::fill_n(st.deformation.begin() + c * W, W, 1.0);
+    }
   }
   s.bodies.resize(m.bodies.size());
   for (std::size_t b = 0; b < m.bodies.size(); ++b) {

@@ -27,6 +27,7 @@ struct SolidBlockState {
   std::vector<double> alive;             // [W] 1, or 0 once eroded (lanes keep their place)
   std::vector<double> internal_energy;   // [W] accumulated stress work
   std::vector<double> hourglass_energy;  // [W] accumulated hourglass work
+  std::vector<double> deformation;       // [9][W] F of ELFORM 1 for laws that use F (solid_hex8.cpp)
   // Instability found by the kernel in its last call (checked at the stage boundary).
   int bad_lane = -1;
   int bad_kind = 0;  // 1 negative volume, 2 not finite

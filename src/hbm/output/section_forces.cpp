@@ -51,7 +51,7 @@ model::SolidBlock one(model::SolidBlock b, int l) {
 }
 model::SolidBlockState one(model::SolidBlockState s, int l) {
   broadcast_all(l, s.stress, s.history, s.hourglass, s.volume, s.dt, s.added_mass, s.alive, s.internal_energy,
-                s.hourglass_energy);
+                s.hourglass_energy, s.deformation);
   return s;
 }
 model::ShellBlock one(model::ShellBlock b, int l) {

@@ -9,6 +9,7 @@
 #include "hbm/model/state.hpp"
 #include "hbm/output/output_set.hpp"
 #include "hbm/solver/run.hpp"
+#include "hbm/solver/solver.hpp"
 
 namespace hbm {
 namespace {
@@ -50,6 +51,30 @@ TEST(Stop, UnstableRunNamesTheElementAndKeepsItsOutput) {
     if (!line.empty()) last = line;
   EXPECT_EQ(std::stoll(last.substr(last.find(',') + 1)), summary.stop.cycle);
   std::filesystem::remove_all(dir);
+}
+
+TEST(Stop, EnergyStopNamesTheElementThatMadeTheEnergy) {
+  test::Box box{.nx = 2, .ny = 2, .nz = 2, .lx = 2.0, .ly = 2.0, .lz = 2.0, .part = 7, .first_element = 100};
+  auto m = test::compile_deck("*KEYWORD\n" + test::box_mesh(box) +
+                              "*PART\nblock\n         7         1         1\n*SECTION_SOLID\n         1         1\n"
+                              "*MAT_ELASTIC\n         1    7.8e-6     210.0       0.3\n*CONTROL_TERMINATION\n       1.0\n*END\n");
+  ASSERT_TRUE(m);
+  model::State s = model::make_state(*m);
+  s.stop = {true, "energy ratio 11 is outside [0.5, 2]", 0, 0, 0, 1.0, 10};
+  solver::name_energy_source(*m, s);
+  EXPECT_EQ(s.stop.element_id, 0) << "no element below zero: none named";
+  // The lane of element 105 went below zero, another lane less so.
+  const model::SolidBlock& block = m->solid_blocks[0];
+  int lane = -1;
+  for (int l = 0; l < block.n; ++l)
+    if (m->solid_element_id[static_cast<std::size_t>(block.element_begin + l)] == 105) lane = l;
+  ASSERT_GE(lane, 0);
+  s.solid[0].internal_energy[static_cast<std::size_t>(lane)] = -43.0;
+  s.solid[0].internal_energy[static_cast<std::size_t>(lane == 0 ? 1 : 0)] = -2.0;
+  solver::name_energy_source(*m, s);
+  EXPECT_EQ(s.stop.element_id, 105);
+  EXPECT_EQ(s.stop.part_id, 7);
+  EXPECT_NE(s.stop.reason.find("solid element 105, part 7, -43"), std::string::npos) << s.stop.reason;
 }
 
 }  // namespace

@@ -328,7 +328,9 @@ RibCage build_ribcage(BodyModel& model, const TrunkGeometry& trunk, const Skelet
   }
   auto sternum_node_at = [&](double t) { return sn[std::lround(t * n_long)][n_across / 2][0]; };
   cage.sternum_upper_node = sternum_node_at(kNotch[1]);
-  cage.sternum_mid_node = sternum_node_at(kNotch[3]);
+  // Mid-sternum as the thorax impact tests take it: the 4th intercostal space, between the
+  // notches of cartilages 4 and 5 (load-cases.md 1; the notch of 4 itself lay a space higher).
+  cage.sternum_mid_node = sternum_node_at(0.5 * (kNotch[3] + kNotch[4]));
   cage.sternum_lower_node = sternum_node_at(0.97);
 
   // ---------------------------------------------------------------- ribs

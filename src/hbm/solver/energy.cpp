@@ -31,6 +31,31 @@ void update_energies(const model::Model& m, model::State& s, Workspace& w) {
   s.energy.kinetic = kinetic;
 }
 
+// An energy blow-up is made by elements: a passive element's internal energy (stored plus
+// dissipated work) cannot fall below zero, so the solid element with the most negative one
+// is where to look (the Kroell hub run on the M50 flesh: -43 J in one flesh part before the
+// total blew up, while the created kinetic energy hid it from the ratio). Names it in the
+// stop, with its part, when there is one.
+void name_energy_source(const model::Model& m, model::State& s) {
+  double least = 0.0;
+  std::int64_t element = 0, part = 0;
+  for (std::size_t b = 0; b < m.solid_blocks.size(); ++b) {
+    const model::SolidBlock& block = m.solid_blocks[b];
+    const std::vector<double>& e = s.solid[b].internal_energy;
+    for (int l = 0; l < block.n; ++l)
+      if (e[static_cast<std::size_t>(l)] < least) {
+        least = e[static_cast<std::size_t>(l)];
+        element = m.solid_element_id[static_cast<std::size_t>(block.element_begin + l)];
+        part = m.parts[block.part].id.value;
+      }
+  }
+  if (element == 0) return;
+  s.stop.reason += fmt::format(" (most negative element energy: solid element {}, part {}, {:.4g})", element, part,
+                               least);
+  s.stop.element_id = element;
+  s.stop.part_id = part;
+}
+
 bool check_limits(const model::Model& m, model::State& s) {
   const model::Controls& ctl = m.controls;
   const double total = s.energy.total();
@@ -61,12 +86,14 @@ bool check_limits(const model::Model& m, model::State& s) {
     if (ctl.end_energy > 0.0 && 100.0 * std::fabs(ratio - 1.0) > ctl.end_energy) {
       s.stop = {true, fmt::format("energy ratio {:.4f} changed by more than ENDENG={}%", ratio, ctl.end_energy), 0, 0,
                 0, s.time, s.cycle};
+      name_energy_source(m, s);
       return false;
     }
     if (ctl.end_energy <= 0.0 && (ratio > ctl.energy_ratio_limit || ratio < 1.0 / ctl.energy_ratio_limit)) {
       s.stop = {true, fmt::format("energy ratio {:.4g} is outside [{}, {}]: the run is unstable", ratio,
                                   1.0 / ctl.energy_ratio_limit, ctl.energy_ratio_limit),
                 0, 0, 0, s.time, s.cycle};
+      name_energy_source(m, s);
       return false;
     }
   }

@@ -63,5 +63,8 @@ double next_time_step(const model::Model& model, model::State& state, Workspace&
 void update_nodes(const model::Model& model, model::State& state, Workspace& work, double dt_average);
 void update_energies(const model::Model& model, model::State& state, Workspace& work);
 bool check_limits(const model::Model& model, model::State& state);
+// Adds to an energy stop the solid element with the most negative internal energy (a
+// passive element cannot go below zero: the energy came from there), if there is one.
+void name_energy_source(const model::Model& model, model::State& state);
 
 }  // namespace hbm::solver

@@ -80,6 +80,21 @@ std::string hub_deck(double dt_cap = 0.0) {
          "*END\n";
 }
 
+// Kinetic energy at t_n: the mean of the half-step velocities before and after the step
+// (free nodes and the hub), which the stored energies at t_n balance against.
+double kinetic_at_the_step(const test::Runner& r, const std::vector<double>& v_before, const Vec3& vb_before,
+                           double hub_mass) {
+  double kinetic = 0.0;
+  for (int i = 0; i < r.m.n_nodes; ++i) {
+    if (r.m.node_body[i] != kNone) continue;
+    for (int k = 0; k < 3; ++k) {
+      const double v = 0.5 * (v_before[3 * i + k] + r.s.v[3 * i + k]);
+      kinetic += 0.5 * r.s.mass[i] * v * v;
+    }
+  }
+  return kinetic + 0.5 * hub_mass * (0.5 * (vb_before + r.s.bodies[0].v)).squaredNorm();
+}
+
 struct HubRun {
   double penetration = 0.0, peak_force = 0.0, balance = 0.0, force_error = 0.0, rebound = 0.0;
   double least_sliding = 0.0, impact_energy = 0.0, largest_dt = 0.0;
@@ -101,16 +116,7 @@ HubRun run_hub(double dt_cap = 0.0) {
     const Vec3 vb_before = r.s.bodies[0].v;
     const double dt_before = r.s.dt_previous;
     if (!r.step()) return out;
-    double kinetic = 0.0;
-    for (int i = 0; i < r.m.n_nodes; ++i) {
-      if (r.m.node_body[i] != kNone) continue;
-      for (int k = 0; k < 3; ++k) {
-        const double v = 0.5 * (v_before[3 * i + k] + r.s.v[3 * i + k]);
-        kinetic += 0.5 * r.s.mass[i] * v * v;
-      }
-    }
-    const Vec3 vb = 0.5 * (vb_before + r.s.bodies[0].v);
-    kinetic += 0.5 * hub_mass * vb.squaredNorm();
+    const double kinetic = kinetic_at_the_step(r, v_before, vb_before, hub_mass);
     const model::Energies& e = r.s.energy;
     const double total = kinetic + e.internal + e.hourglass + e.sliding;
     if (e0 < 0) e0 = total;
@@ -220,15 +226,7 @@ FleshRun run_flesh(double speed, double dt_cap = 0.0) {
     const std::vector<double> v_before = r.s.v;
     const Vec3 vb_before = r.s.bodies[0].v;
     if (!r.step()) return out;
-    double kinetic = 0.0;
-    for (int i = 0; i < r.m.n_nodes; ++i) {
-      if (r.m.node_body[i] != kNone) continue;
-      for (int k = 0; k < 3; ++k) {
-        const double v = 0.5 * (v_before[3 * i + k] + r.s.v[3 * i + k]);
-        kinetic += 0.5 * r.s.mass[i] * v * v;
-      }
-    }
-    kinetic += 0.5 * hub_mass * (0.5 * (vb_before + r.s.bodies[0].v)).squaredNorm();
+    const double kinetic = kinetic_at_the_step(r, v_before, vb_before, hub_mass);
     const model::Energies& e = r.s.energy;
     const double total = kinetic + e.internal + e.hourglass + e.sliding;
     if (e0 < 0) e0 = total;

@@ -164,7 +164,13 @@ TEST(LargeDeformation, FoamWithoutBulkViscosity) {
   EXPECT_EQ(m->parts[0].bulk_viscosity.q1, 0.0);
   EXPECT_EQ(m->parts[0].bulk_viscosity.q2, 0.0);
   EXPECT_TRUE(m->materials[0].uses_deformation_gradient);
-  EXPECT_EQ(m->solid_blocks[0].gradient0.size(), 3u * 8 * model::kBlockWidth);
+  // The one-point hexahedron integrates F in its state (solid_hex8.cpp), from I; only
+  // tetrahedra keep the initial gradients b0 / V0.
+  EXPECT_TRUE(m->solid_blocks[0].gradient0.empty());
+  const model::State s = model::make_state(*m);
+  ASSERT_EQ(s.solid[0].deformation.size(), 9u * model::kBlockWidth);
+  for (int c = 0; c < 9; ++c)
+    EXPECT_EQ(s.solid[0].deformation[static_cast<std::size_t>(c) * model::kBlockWidth], c % 4 == 0 ? 1.0 : 0.0);
 }
 
 TEST(LargeDeformation, HyperelasticLawsRefuseSelectivelyReducedHexahedra) {

@@ -150,22 +150,18 @@ ModelDecks assemble_decks(const BodyModel& model, const std::string& title) {
     }
 #pragma omp section
     {
-      Keyword& solids = elements.add("ELEMENT_SOLID");
-      reserve_cards(solids, "1", mesh.solids.size());
-      for (std::size_t e = 0; e < mesh.solids.size(); ++e) {
-        const Solid& s = mesh.solids[e];
-        keyword::CardBuilder c = solids.add_card("1");
-        c.set("EID", kSolidIdBase + static_cast<int>(e) + 1).set("PID", s.part + 1);
-        for (int k = 0; k < 8; ++k) c.set(kNodeFields[k], node_id(s.n[k]));
-      }
-      Keyword& shells = elements.add("ELEMENT_SHELL");
-      reserve_cards(shells, "1", mesh.shells.size());
-      for (std::size_t e = 0; e < mesh.shells.size(); ++e) {
-        const Shell& s = mesh.shells[e];
-        keyword::CardBuilder c = shells.add_card("1");
-        c.set("EID", kShellIdBase + static_cast<int>(e) + 1).set("PID", s.part + 1);
-        for (int k = 0; k < 4; ++k) c.set(kNodeFields[k], node_id(s.n[k]));
-      }
+      // One card per element: id from the family's base, part, corner nodes.
+      auto add_elements = [&](const char* name, const auto& list, int id_base, int corners) {
+        Keyword& kw = elements.add(name);
+        reserve_cards(kw, "1", list.size());
+        for (std::size_t e = 0; e < list.size(); ++e) {
+          keyword::CardBuilder c = kw.add_card("1");
+          c.set("EID", id_base + static_cast<int>(e) + 1).set("PID", list[e].part + 1);
+          for (int k = 0; k < corners; ++k) c.set(kNodeFields[k], node_id(list[e].n[k]));
+        }
+      };
+      add_elements("ELEMENT_SOLID", mesh.solids, kSolidIdBase, 8);
+      add_elements("ELEMENT_SHELL", mesh.shells, kShellIdBase, 4);
       if (!mesh.masses.empty()) {
         Keyword& masses = elements.add("ELEMENT_MASS");
         for (std::size_t e = 0; e < mesh.masses.size(); ++e)

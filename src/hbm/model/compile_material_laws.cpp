@@ -161,29 +161,18 @@ void compile_reference_gradients(CompileContext& c) {
       else c.diag.warning(file, part.line, "*PART", message);
       continue;
     }
-    // b0 / V0 per corner and lane, [3][corners][W].
-    const bool tet = block.formulation == SolidFormulation::TetOnePoint;
-    const int corners = tet ? 4 : 8;
-    block.gradient0.assign(3 * static_cast<std::size_t>(corners) * kBlockWidth, 0.0);
+    // The one-point hexahedron integrates its F from its velocity gradient (solid_hex8.cpp);
+    // the tetrahedron's F is exact from b0 / V0 per corner and lane, [3][4][W].
+    if (block.formulation != SolidFormulation::TetOnePoint) continue;
+    block.gradient0.assign(3 * 4 * static_cast<std::size_t>(kBlockWidth), 0.0);
     for (int l = 0; l < kBlockWidth; ++l) {
-      double b[3][8] = {};
-      double volume = 0.0;
-      if (tet) {
-        double x[3][4], bt[3][4];
-        for (int I = 0; I < 4; ++I)
-          for (int k = 0; k < 3; ++k) x[k][I] = m.node_x0[3 * block.conn[I][l] + k];
-        volume = tet_gradients(x, bt);
-        for (int k = 0; k < 3; ++k)
-          for (int I = 0; I < 4; ++I) b[k][I] = bt[k][I];
-      } else {
-        double x[3][8];
-        for (int I = 0; I < 8; ++I)
-          for (int k = 0; k < 3; ++k) x[k][I] = m.node_x0[3 * block.conn[I][l] + k];
-        volume = hex_gradients(x, b);
-      }
+      double x[3][4], b[3][4];
+      for (int I = 0; I < 4; ++I)
+        for (int k = 0; k < 3; ++k) x[k][I] = m.node_x0[3 * block.conn[I][l] + k];
+      const double volume = tet_gradients(x, b);
       for (int k = 0; k < 3; ++k)
-        for (int I = 0; I < corners; ++I)
-          block.gradient0[(static_cast<std::size_t>(k) * corners + I) * kBlockWidth + l] = b[k][I] / volume;
+        for (int I = 0; I < 4; ++I)
+          block.gradient0[(static_cast<std::size_t>(k) * 4 + I) * kBlockWidth + l] = b[k][I] / volume;
     }
   }
 }

@@ -113,8 +113,8 @@ struct SolidBlock {
   std::array<std::array<NodeIndex, kBlockWidth>, 8> conn{};  // unused lanes repeat lane 0
   std::array<double, kBlockWidth> volume0{};                 // initial element volume
   std::array<double, kBlockWidth> root_volume0{};            // cube root of volume0
-  std::vector<double> gradient0;  // [3][corners][W] b0 / V0 of the initial geometry, only for
-                                  // laws that use F (Material::uses_deformation_gradient)
+  std::vector<double> gradient0;  // [3][4][W] b0 / V0 of the initial geometry, only for
+                                  // tetrahedra with laws that use F (uses_deformation_gradient)
 };
 
 // ---------------------------------------------------------------- rigid bodies
